@@ -12,6 +12,12 @@ the forearm length. :func:`design_to_arm` returns a copy in which
   drive frame and body; base bodies of drive roles the mechanism lacks (a two-link
   has no crank or coupler) are dropped; a counterweight becomes a point-mass body
   ``<link>_counterweight`` at ``rc`` behind the pivot;
+* a link given as a member (:mod:`design.link_members`, ``members=``) becomes the
+  member's separate bodies instead: its tube ``<name>_tube`` and one body per mounted
+  part, each with its own mass, centre of mass, inertia and drawn shape
+  (:meth:`hsarm_core.members.Member.bodies`), whose sum is the design's ``m``, ``g``
+  and ``I`` (checked); the member's full inertia tensor replaces the scaled one;
+  a counterweight body carries a drawn shape (a steel cylinder of its mass);
 * the parallel drive is rebuilt from the mechanism: one drive frame per link that
   is not on the DH chain, pivoted at the end of its pivot chain (the coupler at the
   crank length l3 along the crank), a loop closure per parallelogram pair (the
@@ -37,15 +43,22 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from hsarm_core.arm import Arm, Body, DriveFrame, LoopClosure, ParallelDrive
+from hsarm_core.arm import Arm, Body, DriveFrame, LoopClosure, ParallelDrive, rot_z
 from hsarm_core.errors import ModelError
+from hsarm_core.materials import material
+from hsarm_core.members import COUNTERWEIGHT_MATERIAL, Member
+from hsarm_core.shapes import cylinder_of_mass
 
 from .mechanisms import LinkSpec, Mechanism, Segment, get_mechanism
 
-__all__ = ["DRIVE_ROLES", "design_to_arm", "drive_body_names"]
+if TYPE_CHECKING:
+    from .problem import DesignProblem
+
+__all__ = ["DRIVE_ROLES", "design_to_arm", "designed_arm", "drive_body_names"]
 
 DRIVE_ROLES = ("upper_arm", "crank", "coupler", "forearm")
 """Base-arm body roles that belong to the joint-2/3 drive (replaced or dropped)."""
@@ -120,7 +133,47 @@ def drive_body_names(arm: Arm, mechanism: Mechanism | str) -> tuple[str, ...]:
     return tuple(b.name for b in arm.bodies if b.role in roles)
 
 
-def design_to_arm(base_arm: Arm, mechanism: Mechanism | str, params: Mapping[str, float]) -> Arm:
+def designed_arm(base_arm: Arm, problem: DesignProblem, params: Mapping[str, Any]) -> Arm:
+    """The arm of a problem's design: :func:`design_to_arm` with the problem's members.
+
+    ``params`` are the design's parameters as recorded (``summary.json``
+    ``mechanisms.<name>.parameters``: member sizes included).
+    """
+    full = {k: float(v) for k, v in params.items()}
+    mech_params = problem.mechanism_parameters(full)
+    p = problem.mechanism.resolve(mech_params)
+    members = {ml.link: ml.member(problem.mechanism, {**p, **full}) for ml in problem.members}
+    return design_to_arm(base_arm, problem.mechanism, mech_params, members=members)
+
+
+def _member_bodies(
+    lk: LinkSpec, member: Member, p: Mapping[str, float], name: str, frame: str,
+    axis: np.ndarray, z: float,
+) -> tuple[Body, ...]:  # fmt: skip
+    """A member link's separate bodies, checked against the design's m, g, I."""
+    m, c, inertia = member.mass_properties().numeric()
+    for label, got, want in (
+        (lk.mass, m, p[lk.mass]), (lk.offset, c[0], p[lk.offset]), (lk.inertia, inertia[2, 2], p[lk.inertia]),
+    ):  # fmt: skip
+        if abs(got - want) > 1e-9 * max(1.0, abs(want)):
+            raise ModelError(
+                f"params: {label} = {want:.9g} does not follow from link {lk.id}'s member "
+                f"({got:.9g}); pass the member sizes the design was made with"
+            )
+    R = rot_z(math.atan2(axis[1], axis[0]))
+    bodies = member.bodies(frame, rotation=R, origin=(0.0, 0.0, z), role=lk.role, prefix=name)
+    return tuple(
+        dataclasses.replace(b, source=f"{b.source}; design: {lk.id} as a member") for b in bodies
+    )
+
+
+def design_to_arm(
+    base_arm: Arm,
+    mechanism: Mechanism | str,
+    params: Mapping[str, float],
+    *,
+    members: Mapping[str, Member] | None = None,
+) -> Arm:
     """The base arm with a design's drive (module docstring).
 
     Parameters
@@ -130,6 +183,9 @@ def design_to_arm(base_arm: Arm, mechanism: Mechanism | str, params: Mapping[str
     mechanism : Mechanism or str
     params : mapping of str to float
         The design's parameters (SI), e.g. ``DesignResult.parameters``.
+    members : mapping of str to hsarm_core.members.Member, optional
+        Link id -> the link's member at the design's sizes (:func:`designed_arm` builds
+        them): the link becomes the member's separate bodies (module docstring).
 
     Returns
     -------
@@ -144,6 +200,10 @@ def design_to_arm(base_arm: Arm, mechanism: Mechanism | str, params: Mapping[str
     """
     mech = get_mechanism(mechanism) if isinstance(mechanism, str) else mechanism
     _check_base(base_arm)
+    members = dict(members or {})
+    unknown = sorted(set(members) - {lk.id for lk in mech.links})
+    if unknown:
+        raise ModelError(f"members: {mech.name} has no link {unknown[0]!r}")
     p = {k: float(v) for k, v in mech.resolve(params).items()}
     fa, upper = mech.forearm_link, _upper_arm(mech)
     n = base_arm.n_joints
@@ -172,17 +232,23 @@ def design_to_arm(base_arm: Arm, mechanism: Mechanism | str, params: Mapping[str
         link_frames[lk.id] = (frame, axis)
         z = float(base_b.com[2]) if base_b is not None else 0.0
         long_axis = int(np.argmax(np.abs(axis)))
-        bodies.append(
-            Body(
-                name=name, frame=frame, mass=p[lk.mass], com=p[lk.offset] * axis + [0.0, 0.0, z],
-                inertia=_scaled_inertia(base_b, p[lk.inertia], long_axis), role=lk.role,
-                source=f"design: {mech.name} parameters",
-            )
-        )  # fmt: skip
+        if lk.id in members:
+            bodies.extend(_member_bodies(lk, members[lk.id], p, name, frame, axis, z))
+        else:
+            bodies.append(
+                Body(
+                    name=name, frame=frame, mass=p[lk.mass], com=p[lk.offset] * axis + [0.0, 0.0, z],
+                    inertia=_scaled_inertia(base_b, p[lk.inertia], long_axis), role=lk.role,
+                    source=f"design: {mech.name} parameters",
+                )
+            )  # fmt: skip
         mc, rc = p[lk.counterweight_mass], p[lk.counterweight_distance]
         if mc > 0:
-            bodies.append(Body(f"{name}_counterweight", frame, mc, -rc * axis, np.zeros((3, 3)),
-                               role="counterweight", source=f"design: {mech.name} counterweight"))  # fmt: skip
+            bodies.append(
+                _counterweight(
+                    f"{name}_counterweight", frame, mc, -rc * axis + [0.0, 0.0, z], axis, mech.name
+                )
+            )
     closures = [_closure(mech, p, a, b, upper, link_frames) for a, b in mech.closures]
     dh = list(base_arm.dh)
     dh[2] = dataclasses.replace(dh[2], a=p[upper.length])
@@ -197,6 +263,17 @@ def design_to_arm(base_arm: Arm, mechanism: Mechanism | str, params: Mapping[str
     notes = dict(base_arm.notes)
     notes["design"] = f"joint-2/3 drive from the {mech.name} design (design.handoff)"
     return base_arm.replace(dh=tuple(dh), bodies=tuple(bodies), drive=drive, notes=notes)
+
+
+def _counterweight(
+    name: str, frame: str, mass: float, com: np.ndarray, axis: np.ndarray, mech: str
+) -> Body:
+    """A point-mass counterweight, drawn as a solid steel cylinder of its mass on the link axis."""
+    steel = material(COUNTERWEIGHT_MATERIAL)
+    note = f"drawn as a solid {steel.name} cylinder of its mass; a point mass in the dynamics"
+    shape = cylinder_of_mass(mass, steel.density, com, axis, note)
+    return Body(name, frame, mass, com, np.zeros((3, 3)), role="counterweight",
+                source=f"design: {mech} counterweight", shape=shape)  # fmt: skip
 
 
 def _closure(

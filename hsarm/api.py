@@ -91,16 +91,14 @@ class StudyResults:
     def arm(self) -> hc.Arm:
         """The chosen design as an :class:`hsarm_core.Arm` (base arm, chosen mechanism
         and its optimised parameters, joint hardware applied as in the study)."""
-        from design.handoff import design_to_arm
+        from design.handoff import designed_arm
 
         from .resolve import prepare_study
 
         setup = prepare_study(self.out / "study.yaml")
         name = self.selected
-        params = setup.problems[name].mechanism_parameters(
-            self.summary["mechanisms"][name]["parameters"]
-        )
-        return design_to_arm(setup.arm, setup.mechanisms[name], params)
+        params = self.summary["mechanisms"][name]["parameters"]
+        return designed_arm(setup.arm, setup.problems[name], params)
 
     def export(self, *, urdf: bool = True, mjcf: bool = True) -> list[Path]:
         """Write the chosen design's ``arm.urdf`` / ``arm.mjcf`` into the folder again."""

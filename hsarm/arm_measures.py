@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from design.handoff import design_to_arm
+from design.handoff import designed_arm
 from design.objectives import Evaluation, whole_arm_measures
 from design.problem import DesignProblem
 from hsarm_core import stiffness as stf
@@ -82,7 +82,7 @@ def stiffness_block(
     setup: StudySetup, problem: DesignProblem, params: dict[str, float]
 ) -> dict[str, Any]:
     """``{"tip_deflection_mm", "first_natural_frequency_hz"}`` (module docstring)."""
-    arm = design_to_arm(setup.arm, problem.mechanism, problem.mechanism_parameters(params))
+    arm = designed_arm(setup.arm, problem, params)
     springs = [h.drive.deflection for h in setup.hardware]
     w = setup.spec.whole_arm
     payload, com = float(w.payload_range_kg[1]), w.payload_com_in_tool_m

@@ -9,7 +9,7 @@ Phases, each recorded in ``cases.sqlite`` as it completes:
    and the five-bar are in the study;
 4. **pareto** - the study's epsilon-constraint fronts;
 5. **select** - rank the mechanisms by the study's rule; hand the winner to the core
-   (:func:`design.handoff.design_to_arm`) and export it (URDF, MJCF);
+   (:func:`design.handoff.designed_arm`) and export it (URDF, MJCF);
 6. **validate** - the closed-loop validation of the chosen arm with its motors and
    harmonic drives (:mod:`hsarm_core.validate`), Monte Carlo runs through the executor;
    with ``validation.timing: time_optimal`` the moves timed under the hardware's envelope;
@@ -35,7 +35,7 @@ import numpy as np
 import pandas as pd
 
 import hsarm_core as hc
-from design.handoff import design_to_arm
+from design.handoff import designed_arm
 from design.objectives import OBJECTIVES
 from design.pareto import pareto_front
 from design.problem import DesignProblem, DesignResult
@@ -875,8 +875,7 @@ def _select_and_export(run: _Run, results: dict[str, DesignResult]) -> tuple[Any
         results, rule=rule if rule == "source" else dict(run.spec.selection.weights)
     )
     name = selection.selected
-    params = run.setup.problems[name].mechanism_parameters(results[name].parameters)
-    chosen = design_to_arm(run.setup.arm, run.setup.mechanisms[name], params)
+    chosen = designed_arm(run.setup.arm, run.setup.problems[name], results[name].parameters)
     hc.export_urdf(chosen, run.out / "arm.urdf")
     try:
         hc.export_mjcf(chosen, run.out / "arm.mjcf")

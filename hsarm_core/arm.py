@@ -35,6 +35,7 @@ import yaml
 
 from .errors import ModelError
 from .kinematics import dh_fixed_transform, frame_transforms
+from .shapes import Shape
 from .validators import (
     check_finite,
     check_inertia,
@@ -171,6 +172,10 @@ class Body:
         Free label (``upper_arm``, ``crank``, ...) used by the design hand-off.
     source : str
         Where the values come from.
+    shape : Shape or None
+        Its drawn geometry in the frame (:mod:`hsarm_core.shapes`: a member's tube, a
+        mounted part, a counterweight); None for a lumped body. The exports write a body
+        with a shape as a body of its own with its visual and collision geometry.
     """
 
     name: str
@@ -180,6 +185,7 @@ class Body:
     inertia: np.ndarray
     role: str = ""
     source: str = ""
+    shape: Shape | None = None
 
     def __post_init__(self) -> None:
         f = f"bodies.{self.name}"
@@ -187,6 +193,8 @@ class Body:
         object.__setattr__(self, "com", frozen_array(check_shape(self.com, (3,), f"{f}.com_m")))
         inertia = check_inertia(self.inertia, f"{f}.inertia_kgm2", allow_zero=True)
         object.__setattr__(self, "inertia", frozen_array(inertia))
+        if self.shape is not None and not isinstance(self.shape, Shape):
+            raise ModelError(f"{f}.shape: expected a Shape, got {type(self.shape).__name__}")
 
 
 @dataclass(frozen=True, slots=True)

@@ -41,8 +41,11 @@ from . import backend as B
 from .arm import Body
 from .errors import ModelError
 from .materials import Material, material
+from .shapes import Shape, axis_frame, cylinder_of_mass
 
 __all__ = [
+    "COUNTERWEIGHT_MATERIAL",
+    "PART_DRAWING_DENSITY",
     "Counterweight",
     "MassProperties",
     "Member",
@@ -56,6 +59,14 @@ __all__ = [
 ]
 
 Scalar = B.Scalar
+
+PART_DRAWING_DENSITY = 4000.0
+"""kg/m^3: the density a mounted part is drawn at (estimate: a motor or a gear unit is
+steel, copper and aluminium with air inside; 4000 kg/m^3 gives a 1.1 kg motor a 71 mm
+cylinder). Drawing only: the part's mass is the catalogue's, its inertia the study's."""
+
+COUNTERWEIGHT_MATERIAL = "steel_s235"
+"""The material a counterweight is drawn in (a solid cylinder of its mass)."""
 
 
 # --- checks on numbers (symbols pass) ------------------------------------------------------
@@ -624,3 +635,82 @@ class Member:
             "source", f"member {self.name}: {self._mat.name} tube, hsarm_core.members"
         )
         return self.mass_properties().to_body(self.name, frame, **kwargs)
+
+    def tube_shape(self) -> Shape:
+        """The tube's :class:`~hsarm_core.shapes.Shape` in the member frame (axis along x)."""
+        s, L = self.section, _float(self.length, "length")
+        axes = axis_frame((1.0, 0.0, 0.0))
+        if isinstance(s, RoundTube):
+            size = (_float(s.outer_diameter, "outer_diameter"), _float(s.wall, "wall"), L)
+            return Shape("round_tube", size, np.array([0.5 * L, 0.0, 0.0]), axes)
+        # the shape's x, y are the section's y (width) and z (height)
+        axes = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+        size = (_float(s.width, "width"), _float(s.height, "height"), _float(s.wall, "wall"), L)
+        return Shape("rectangular_tube", size, np.array([0.5 * L, 0.0, 0.0]), axes)
+
+    def bodies(
+        self,
+        frame: str,
+        *,
+        rotation: Any = None,
+        origin: Any = (0.0, 0.0, 0.0),
+        role: str = "",
+        prefix: str | None = None,
+    ) -> tuple[Body, ...]:
+        """The member as separate :class:`hsarm_core.Body` objects, each with its shape.
+
+        The tube (``<prefix>_tube``), one body per mounted part (``<prefix>_<part>``)
+        and per counterweight (``<prefix>_<name>``), placed in the arm frame by
+        ``rotation`` and ``origin`` (see :meth:`MassProperties.to_body`). Together they are
+        :meth:`mass_properties` (parallel-axis theorem, :func:`combine`). A mounted part or
+        counterweight keeps its own inertia (zero: a point mass) and is *drawn* as a solid
+        cylinder of its mass on the member axis: a part at :data:`PART_DRAWING_DENSITY`
+        (an estimate), a counterweight in :data:`COUNTERWEIGHT_MATERIAL` (numbers only).
+        """
+        name = prefix or self.name
+        R = np.eye(3) if rotation is None else np.asarray(rotation, dtype=float)
+        o = np.asarray(origin, dtype=float)
+        src = f"member {self.name}: {self._mat.name} tube, hsarm_core.members"
+        out = [
+            self.tube_properties().to_body(
+                f"{name}_tube", frame, rotation=R, origin=o, role=role, source=src
+            )
+        ]
+        out[0] = _with_shape(out[0], self.tube_shape().transformed(R, o))
+        axis = R @ np.array([1.0, 0.0, 0.0])
+        for p in self.mounted:
+            b = p.mass_properties().to_body(
+                f"{name}_{p.name}", frame, rotation=R, origin=o, role=role,
+                source=p.source or f"mounted part of {self.name}",
+            )  # fmt: skip
+            note = (
+                f"drawn as a cylinder of its mass at {PART_DRAWING_DENSITY:g} kg/m^3 "
+                "(estimate); its inertia is the model's"
+            )
+            out.append(
+                _with_shape(b, cylinder_of_mass(b.mass, PART_DRAWING_DENSITY, b.com, axis, note))
+            )
+        steel = material(COUNTERWEIGHT_MATERIAL)
+        for c in self.counterweights:
+            b = c.mass_properties().to_body(
+                f"{name}_{c.name}", frame, rotation=R, origin=o, role="counterweight",
+                source=f"counterweight of {self.name}",
+            )  # fmt: skip
+            if b.mass > 0:
+                note = f"drawn as a solid {steel.name} cylinder of its mass; its inertia is the model's"
+                b = _with_shape(b, cylinder_of_mass(b.mass, steel.density, b.com, axis, note))
+            out.append(b)
+        return tuple(out)
+
+
+def _float(x: Any, name: str) -> float:
+    a = _numeric(x)
+    if a is None or a.ndim != 0:
+        raise ModelError(f"members: the {name} must be a number to draw the member, got {x!r}")
+    return float(a)
+
+
+def _with_shape(body: Body, shape: Shape) -> Body:
+    import dataclasses
+
+    return dataclasses.replace(body, shape=shape)
