@@ -221,12 +221,22 @@ def _coordinates(frames: list[_Frame]) -> TreeCoordinates:
     )
 
 
-def _frame_inertial(arm: Arm, frame: str) -> tuple[float, np.ndarray, np.ndarray, list[str]]:
+def _frame_inertial(
+    arm: Arm, frame: str, *, own: bool = False
+) -> tuple[float, np.ndarray, np.ndarray, list[str]]:
     """Mass [kg], centre of mass [m] and inertia about it [kg m^2] of a frame's bodies.
 
-    Several bodies on one frame are combined by the parallel-axis theorem.
+    Several bodies on one frame are combined by the parallel-axis theorem. ``own=True``:
+    only the bodies without a shape (those with one are written as bodies of their
+    own, :func:`_shaped_bodies`); else all of them (what moves with the frame).
     """
-    bodies = [b for b in arm.bodies if b.frame == frame and (b.mass > 0 or np.any(b.inertia))]
+    bodies = [
+        b
+        for b in arm.bodies
+        if b.frame == frame
+        and (b.mass > 0 or np.any(b.inertia))
+        and not (own and b.shape is not None)
+    ]
     notes = [
         f"body {b.name}: {b.mass:g} kg" + (f" ({b.source})" if b.source else "") for b in bodies
     ]
@@ -242,6 +252,38 @@ def _frame_inertial(arm: Arm, frame: str) -> tuple[float, np.ndarray, np.ndarray
         d = b.com - c
         inertia = inertia + b.inertia + b.mass * (d @ d * np.eye(3) - np.outer(d, d))
     return m, np.asarray(c, dtype=float), 0.5 * (inertia + inertia.T), notes
+
+
+def _shaped_bodies(arm: Arm, frame: str) -> list[Any]:
+    """The bodies on ``frame`` with a drawn shape: each is exported as a body of its own,
+    fixed to the frame, with its mass, centre of mass, inertia and geometry."""
+    return [b for b in arm.bodies if b.frame == frame and b.shape is not None]
+
+
+def _check_shaped_names(arm: Arm, frames: Sequence[str]) -> None:
+    """A shaped body's exported name must not clash with a frame or the root/tool."""
+    taken = set(frames) | {ROOT_LINK, TOOL_LINK}
+    for b in arm.bodies:
+        if b.shape is not None and b.name in taken:
+            raise ModelError(
+                f"bodies.{b.name}: exported as a body of its own, its name clashes with a "
+                "frame or the root/tool link; rename the body"
+            )
+
+
+def _shape_text(b: Any) -> str:
+    """A comment on a shaped body: mass, shape and sizes, where they come from."""
+    sh = b.shape
+    dims = ", ".join(f"{k} {_num(v)} m" for k, v in sh.dimensions.items())
+    kind, _ = sh.primitive()
+    text = (
+        f"body {b.name}: {_num(b.mass)} kg"
+        + (f" ({b.source})" if b.source else "")
+        + f"; shape {sh.kind} ({dims}), geometry: the {kind} of its outer size"
+    )
+    if sh.kind.endswith("_tube"):
+        text += " (the inertial is the hollow tube's)"
+    return text + (f"; {sh.note}" if sh.note else "")
 
 
 def _single_joint(fr: _Frame) -> tuple[int, float] | None:

@@ -19,6 +19,7 @@ from ._common import (
     TOOL_LINK,
     Actuators,
     TreeCoordinates,
+    _check_shaped_names,
     _comment_text,
     _coordinates,
     _Frame,
@@ -32,6 +33,8 @@ from ._common import (
     _nums,
     _pretty,
     _quat,
+    _shape_text,
+    _shaped_bodies,
     _write_atomic,
 )
 
@@ -224,6 +227,7 @@ def _fold_massless_inertia(arm: Arm, fr: _Frame, inertial: tuple) -> float:
 
 def _plan(arm: Arm, actuators: Actuators) -> _Plan:
     frames, hinge = _mjcf_frames(arm)
+    _check_shaped_names(arm, [f.name for f in frames])
     armature = _reflected_armature(arm, hinge, actuators)
     children: dict[str, list[_Frame]] = {}
     for f in frames:
@@ -374,17 +378,66 @@ def _add_body(
             )
         _add_body(plan, parent_el, kids[0], T_ref, [*inherited, (fr, T_ref)])
         return
-    attrs = _inertial_attributes(arm, fr.name, m, c, inertia)
+    attrs = _inertial_attributes(arm, fr.name, m, c, inertia)  # checks what moves with fr
+    shaped = _shaped_bodies(arm, fr.name)
     body = ET.SubElement(
         parent_el, "body", name=fr.name, pos=_nums(T_ref[:3, 3]), quat=_nums(_quat(T_ref[:3, :3]))
     )
+    if shaped:  # the frame's own inertial: its bodies without a shape
+        m, c, inertia, notes = _frame_inertial(arm, fr.name, own=True)
+        attrs = _point_or_body_inertial(m, c, inertia) if m > 0 else {}
     for text in notes:
         body.append(ET.Comment(_comment_text(text)))
-    ET.SubElement(body, "inertial", attrs)
+    if attrs:
+        ET.SubElement(body, "inertial", attrs)
     _add_hinges(plan, body, np.linalg.inv(T_ref), [*inherited, (fr, T_ref)])
     _add_attachments(plan, body, fr, kids)
+    for b in shaped:
+        _add_shaped_body(body, b)
     for kid in kids:
         _add_body(plan, body, kid, np.eye(4), [])
+
+
+_RGBA = {"counterweight": "0.35 0.35 0.38 1"}
+_RGBA_TUBE = "0.75 0.78 0.82 1"
+_RGBA_PART = "0.85 0.45 0.2 1"
+
+
+def _point_or_body_inertial(m: float, c: np.ndarray, inertia: np.ndarray) -> dict:
+    """``<inertial>`` attributes of a body fixed to a moving frame (a welded child): a
+    point mass (zero inertia) is allowed there; MuJoCo checks what moves with the hinge."""
+    attrs = {"pos": _nums(c), "mass": _num(m)}
+    eig, V = np.linalg.eigh(0.5 * (inertia + inertia.T))
+    if eig[2] <= 0.0:
+        attrs["diaginertia"] = "0 0 0"
+        return attrs
+    if np.linalg.det(V) < 0:
+        V[:, 0] = -V[:, 0]
+    eig = np.maximum(eig, 0.0)
+    attrs["quat"] = _nums(_quat(V))
+    attrs["diaginertia"] = _nums([eig[0], eig[1], min(eig[2], eig[0] + eig[1])])
+    return attrs
+
+
+def _add_shaped_body(parent: ET.Element, b) -> None:
+    """A body with a shape as a child body without joints (welded to its frame): its own
+    inertial and its geom (cylinder, box or sphere of its outer size; no contacts)."""
+    el = ET.SubElement(parent, "body", name=b.name)
+    el.append(ET.Comment(_comment_text(_shape_text(b))))
+    if b.mass > 0 or np.any(b.inertia):
+        ET.SubElement(el, "inertial", _point_or_body_inertial(b.mass, b.com, b.inertia))
+    kind, size = b.shape.primitive()
+    if kind == "cylinder":
+        gsize = [size[0], 0.5 * size[1]]
+    elif kind == "box":
+        gsize = [0.5 * v for v in size]
+    else:
+        gsize = [size[0]]
+    rgba = _RGBA.get(b.role, _RGBA_TUBE if b.shape.kind.endswith("_tube") else _RGBA_PART)
+    ET.SubElement(
+        el, "geom", name=f"{b.name}_geom", type=kind, size=_nums(gsize),
+        pos=_nums(b.shape.origin), quat=_nums(_quat(b.shape.axes)), rgba=rgba, group="2",
+    )  # fmt: skip
 
 
 def _add_hinges(

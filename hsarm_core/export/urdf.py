@@ -19,6 +19,7 @@ from ._common import (
     TOOL_LINK,
     TreeCoordinates,
     _angle_range,
+    _check_shaped_names,
     _comment_text,
     _coordinates,
     _frame_inertial,
@@ -28,6 +29,8 @@ from ._common import (
     _num,
     _nums,
     _pretty,
+    _shape_text,
+    _shaped_bodies,
     _single_joint,
     _urdf_frames,
     _write_atomic,
@@ -75,6 +78,7 @@ def urdf_string(arm: Arm, *, effort_limits: Sequence[float] | None = None) -> st
     """
     effort = _effort_limits(arm, effort_limits)
     frames = _urdf_frames(arm)
+    _check_shaped_names(arm, [f.name for f in frames])
     robot = ET.Element("robot", name=arm.name)
     for text in _urdf_comments(arm, given_effort=effort_limits is not None):
         robot.append(ET.Comment(_comment_text(text)))
@@ -84,6 +88,9 @@ def urdf_string(arm: Arm, *, effort_limits: Sequence[float] | None = None) -> st
     ET.SubElement(robot, "link", name=TOOL_LINK)
     for fr in frames:
         _add_joint(robot, arm, fr, effort)
+    for fr in frames:
+        for b in _shaped_bodies(arm, fr.name):
+            _add_shaped_body(robot, b)
     tool = ET.SubElement(robot, "joint", name=f"{TOOL_LINK}_joint", type="fixed")
     ET.SubElement(
         tool, "origin", xyz=_nums(arm.tool[:3, 3]), rpy=_nums(rpy_from_matrix(arm.tool[:3, :3]))
@@ -129,13 +136,41 @@ def _urdf_comments(arm: Arm, *, given_effort: bool) -> list[str]:
 
 
 def _add_link(robot: ET.Element, arm: Arm, name: str) -> None:
-    """A ``<link>`` with the inertial of the bodies that move with the frame."""
+    """A ``<link>`` with the inertial of the frame's bodies that have no shape."""
     link = ET.SubElement(robot, "link", name=name)
-    m, c, inertia, notes = _frame_inertial(arm, name)
+    m, c, inertia, notes = _frame_inertial(arm, name, own=True)
     for text in notes:
         link.append(ET.Comment(_comment_text(text)))
     if not notes:
         return
+    _add_inertial(link, m, c, inertia)
+
+
+def _add_shaped_body(robot: ET.Element, b: Any) -> None:
+    """A body with a shape: its own link (inertial, visual, collision), fixed to its frame."""
+    link = ET.SubElement(robot, "link", name=b.name)
+    link.append(ET.Comment(_comment_text(_shape_text(b))))
+    if b.mass > 0 or np.any(b.inertia):
+        _add_inertial(link, b.mass, b.com, b.inertia)
+    kind, size = b.shape.primitive()
+    xyz, rpy = _nums(b.shape.origin), _nums(rpy_from_matrix(b.shape.axes))
+    for tag in ("visual", "collision"):
+        el = ET.SubElement(link, tag)
+        ET.SubElement(el, "origin", xyz=xyz, rpy=rpy)
+        geom = ET.SubElement(el, "geometry")
+        if kind == "cylinder":
+            ET.SubElement(geom, "cylinder", radius=_num(size[0]), length=_num(size[1]))
+        elif kind == "box":
+            ET.SubElement(geom, "box", size=_nums(size))
+        else:
+            ET.SubElement(geom, "sphere", radius=_num(size[0]))
+    joint = ET.SubElement(robot, "joint", name=f"{b.name}_fixed", type="fixed")
+    ET.SubElement(joint, "origin", xyz="0 0 0", rpy="0 0 0")
+    ET.SubElement(joint, "parent", link=b.frame)
+    ET.SubElement(joint, "child", link=b.name)
+
+
+def _add_inertial(link: ET.Element, m: float, c: np.ndarray, inertia: np.ndarray) -> None:
     inertial = ET.SubElement(link, "inertial")
     ET.SubElement(inertial, "origin", xyz=_nums(c), rpy="0 0 0")
     ET.SubElement(inertial, "mass", value=_num(m))
