@@ -876,12 +876,24 @@ def _select_and_export(run: _Run, results: dict[str, DesignResult]) -> tuple[Any
     )
     name = selection.selected
     chosen = designed_arm(run.setup.arm, run.setup.problems[name], results[name].parameters)
+    _write_arm_geometry(run, name, results[name].parameters, chosen)
     hc.export_urdf(chosen, run.out / "arm.urdf")
     try:
         hc.export_mjcf(chosen, run.out / "arm.mjcf")
     except hc.ModelError as exc:  # a drive MJCF cannot represent: said in summary.json
         run.export_notes["arm.mjcf"] = f"not written: {exc}"
     return selection, chosen
+
+
+def _write_arm_geometry(run: _Run, name: str, params: Any, arm: hc.Arm) -> None:
+    """``tables/arm_geometry.json``: the chosen arm's bodies at its two poses (hsarm.arm_view)."""
+    from .arm_view import ARM_GEOMETRY, arm_geometry_data
+
+    data = arm_geometry_data(
+        run.setup, run.setup.problems[name], {k: float(v) for k, v in params.items()}, arm
+    )
+    run.tables.mkdir(exist_ok=True)
+    atomic_write_json(run.tables / ARM_GEOMETRY, data)
 
 
 def _study_block(run: _Run, study: Path) -> dict[str, Any]:

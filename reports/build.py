@@ -27,6 +27,7 @@ from .data import OutputFolder, ReportInputError, load_output
 from .doc import Doc
 from .doc import html as markup
 from .figures import style as figure_style
+from .sections_arm_view import arm_view_section
 from .sections_design import (
     decoupling_section,
     design_section,
@@ -55,6 +56,7 @@ SECTIONS: tuple[tuple[str, str], ...] = (
     ("power", "Power dissipation"),
     ("pareto", "Pareto fronts"),
     ("design", "The chosen design"),
+    ("arm_view", "The designed arm in 3-D"),
     ("validation", "Validation"),
     ("diagnostics", "Solver diagnostics"),
     ("findings", "Findings beyond the source"),
@@ -71,6 +73,7 @@ _BUILDERS: tuple[Callable[..., None], ...] = (
     power_section,
     pareto_section,
     design_section,
+    arm_view_section,
     validation_section,
     diagnostics_section,
     findings_section,
@@ -203,16 +206,20 @@ def _url_fetcher() -> Any:
 #: A table row the print stylesheet hides (``display: none``): a long table's rows beyond
 #: the PDF's first rows, the validation checks that pass with large margins.
 _SCREEN_ONLY_ROW = re.compile(r'<tr class="(?:[^"]* )?screen-only(?: [^"]*)?">.*?</tr>\s*', re.S)
+#: A screen-only block between these comments (the turnable arm view with its script and
+#: data, ``templates/report.html.j2``): the PDF has the static figure instead.
+_SCREEN_ONLY_BLOCK = re.compile(r"<!--screen-only-->.*?<!--/screen-only-->\s*", re.S)
 
 
 def print_html(text: str) -> str:
-    """``text`` without the table rows the PDF does not show (``tr.screen-only``).
+    """``text`` without the table rows and blocks the PDF does not show (``tr.screen-only``,
+    the arm view between ``<!--screen-only-->`` comments).
 
     The print stylesheet hides them anyway; WeasyPrint would still parse them and compute
     the style of each of their cells (about a quarter of the PDF's layout time for the
     thesis study). The rows hold no nested table (``templates/report.html.j2``).
     """
-    return _SCREEN_ONLY_ROW.sub("", text)
+    return _SCREEN_ONLY_ROW.sub("", _SCREEN_ONLY_BLOCK.sub("", text))
 
 
 def render_pdf(text: str) -> bytes:
