@@ -153,9 +153,13 @@ class _Refs(HTMLParser):
         self.refs: list[tuple[str, str, str]] = []
         self.ids: set[str] = set()
         self.tags: set[str] = set()
+        self.scripts: list[tuple[str | None, bool]] = []
 
     def handle_starttag(self, tag, attrs):
         self.tags.add(tag)
+        if tag == "script":
+            a = dict(attrs)
+            self.scripts.append((a.get("type"), "src" in a))
         for k, v in attrs:
             if k == "id" and v:
                 self.ids.add(v)
@@ -167,8 +171,11 @@ def test_html_has_no_broken_references(full):
     text = (full / "report.html").read_text(encoding="utf-8")
     p = _Refs()
     p.feed(text)
-    assert "script" not in p.tags and "link" not in p.tags and "iframe" not in p.tags
+    assert "link" not in p.tags and "iframe" not in p.tags
+    # the one script is the arm view's, inline (no src), with its inline data
+    assert p.scripts == [("application/json", False), (None, False)], p.scripts
     known = {"html", "head", "meta", "title", "style", "body", "header", "main", "nav", "section"}
+    known |= {"script"}
     known |= {"h1", "h2", "h3", "p", "b", "code", "span", "div", "ul", "ol", "li", "a", "figure"}
     known |= {"img", "figcaption", "table", "thead", "tbody", "tr", "th", "td"}
     known |= {"colgroup", "col", "wbr"}  # computed column widths; breaks after "_" of a name
