@@ -140,7 +140,7 @@ def test_the_script_runs_and_draws(folder, tmp_path):
     text = (folder / "report.html").read_text(encoding="utf-8")
     view = _view(text)
     data = re.search(r'class="arm-view-data">(.*?)</script>', view, re.S).group(1)
-    js = re.search(r"<script>(.*?)</script>", view, re.S).group(1)
+    js = re.search(r"<script class=\"arm-view-js\">(.*?)</script>", view, re.S).group(1)
     (tmp_path / "data.json").write_text(data)
     (tmp_path / "view.js").write_text(js)
     harness = """

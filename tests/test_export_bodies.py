@@ -10,7 +10,6 @@ the whole-arm measures use) and gravity torques.
 """
 
 import xml.etree.ElementTree as ET
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -116,13 +115,6 @@ def test_pinocchio_reproduces_mass_matrix_gravity_and_mass(arm):
 
 
 def test_mujoco_reproduces_mass_matrix_gravity_and_mass(arm):
-    if arm.drive.name == "two_link":
-        # the two-link's motor 3 turns the forearm's absolute angle, which no hinge of the
-        # MJCF tree measures: its rotor cannot be armature (the export refuses, the runner
-        # says so in summary.json exports); the bodies are compared without the rotors
-        with pytest.raises(hc.ModelError, match="no hinge of the MJCF tree"):
-            mjcf_string(arm)
-        arm = arm.replace(joints=tuple(replace(j, rotor_inertia=0.0) for j in arm.joints))
     m = mujoco.MjModel.from_xml_string(mjcf_string(arm))
     d = mujoco.MjData(m)
     C = mjcf_coordinates(arm)
@@ -151,4 +143,29 @@ def test_mujoco_reproduces_mass_matrix_gravity_and_mass(arm):
         worst_m = max(worst_m, np.abs(Mphi - ref).max())
         g = C.reduce_forces(d.qfrc_bias[vadr])
         worst_g = max(worst_g, np.abs(g - hc.gravity_torques(arm, q)).max())
+        eq = d.efc_pos[d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY]
+        assert eq.size >= m.neq and np.abs(eq).max(initial=0.0) < 1e-14  # loops, rotors held
     assert worst_m < TOL and worst_g < TOL
+
+
+def test_a_rotor_no_hinge_measures_gets_its_own_hinge(whole_arm_setup):
+    """The two-link's motor 3 turns the forearm's absolute angle phi3 = q2 + q3: no hinge of
+    the tree measures it, so the MJCF adds a rotor hinge on the base held by a fixed-tendon
+    equality, its reflected inertia as armature; the rotor body's floor mass adds < 1e-12."""
+    arm = built_arm(whole_arm_setup, "two_link")
+    text = mjcf_string(arm)
+    m = mujoco.MjModel.from_xml_string(text)
+    C = mjcf_coordinates(arm)
+    assert C.joints[-1] == "rotor3_joint"
+    np.testing.assert_array_equal(C.matrix[-1], np.linalg.inv(arm.actuator_matrix)[2])
+    arm_of = {n: m.dof_armature[m.joint(n).dofadr[0]] for n in ("rotor3_joint", "j2", "j3")}
+    assert arm_of["rotor3_joint"] == arm.joints[2].reflected_inertia
+    assert arm_of["j2"] == arm.joints[1].reflected_inertia and arm_of["j3"] == 0.0
+    d = mujoco.MjData(m)
+    # drive a point off the constraint: the equality reports the gap
+    qadr = np.array([m.joint(n).qposadr[0] for n in C.joints])
+    d.qpos[qadr] = C.tree_positions(np.radians([0, 30, 20, 0, 0, 0]))
+    d.qpos[m.joint("rotor3_joint").qposadr[0]] += 0.01
+    mujoco.mj_forward(m, d)
+    eq = d.efc_pos[d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY]
+    assert np.abs(eq).max() == pytest.approx(0.01, rel=1e-9)

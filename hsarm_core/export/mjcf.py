@@ -100,8 +100,32 @@ def _mjcf_frames(arm: Arm) -> tuple[list[_Frame], list[str | None]]:
         k = matches(fr.coefficients)
         if k is not None and hinge[k] is None:
             hinge[k] = fr.joint
+    # a motor with reflected inertia whose actuator angle no hinge measures: a rotor hinge
+    # on the base turning with phi_k, held to the arm by a fixed-tendon equality
+    used = {f.name for f in frames} | {f.joint for f in frames}
+    c = arm.actuator_offset
+    for k, j in enumerate(arm.joints):
+        if hinge[k] is None and j.reflected_inertia > 0.0:
+            name = f"{ROTOR_PREFIX}{k + 1}"
+            if name in used or f"{name}_joint" in used:
+                raise ModelError(
+                    f"frame {name}: the name is taken; the MJCF rotor of motor {k + 1} needs it"
+                )
+            frames.append(
+                _Frame(name, ROOT_LINK, np.eye(3), np.zeros(3), rows[k].copy(),
+                       float(-rows[k] @ c), f"{name}_joint", -1)
+            )  # fmt: skip
+            hinge[k] = f"{name}_joint"
     # parents before children: a lifted frame's new parent precedes it already
     return frames, hinge
+
+
+ROTOR_PREFIX = "rotor"
+"""Name of the rotor hinge body of motor k: ``rotor<k>`` (joint ``rotor<k>_joint``)."""
+
+
+def _is_rotor(fr: _Frame) -> bool:
+    return fr.parent == ROOT_LINK and fr.dh_index < 0 and fr.name.startswith(ROTOR_PREFIX)
 
 
 def mjcf_coordinates(arm: Arm) -> TreeCoordinates:
@@ -152,6 +176,8 @@ def _check_drive_frames_held(
         return out
 
     for fr in frames:
+        if _is_rotor(fr):  # held by its tendon equality
+            continue
         if fr.dh_index < 0 and not _is_fixed(fr) and not subtree(fr.name) & closure_frames:
             raise ModelError(
                 f"parallel_drive.frames.{fr.name}: no loop closure holds this frame, so its "
@@ -239,6 +265,16 @@ def _plan(arm: Arm, actuators: Actuators) -> _Plan:
             sites.setdefault(lc.frame_a, []).append((f"{lc.name}_a", lc.point_a))
             sites.setdefault(lc.frame_b, []).append((f"{lc.name}_b", lc.point_b))
     inertials = {f.name: _frame_inertial(arm, f.name) for f in frames}
+    for f in frames:
+        if _is_rotor(f):
+            inertials[f.name] = (
+                _MIN_MASS, np.zeros(3), _MIN_MOMENT * np.eye(3),
+                [f"the rotor hinge of a motor whose actuator angle no hinge of the tree measures: "
+                 f"{f.joint} = {_linear_text(f.coefficients, f.offset)} (a fixed-tendon equality "
+                 f"holds it there), its reflected inertia as armature; the body has MuJoCo's "
+                 f"floor of {_MIN_MASS:g} kg and {_MIN_MOMENT:g} kg m^2 (a moving body needs "
+                 "mass), the only inertia it adds"],
+            )  # fmt: skip
     folded: dict[str, float] = {}
     for fr in frames:
         m, _, inertia, notes = inertials[fr.name]
@@ -487,10 +523,21 @@ def _add_attachments(plan: _Plan, body: ET.Element, fr: _Frame, kids: list[_Fram
 def _add_equality_actuators_sensors(root: ET.Element, plan: _Plan, actuators: Actuators) -> None:
     """The loop closures' ``<connect>``, the motors and the joint and tool sensors."""
     arm = plan.arm
-    if arm.drive is not None and arm.drive.loop_closures:
+    rotors = [f for f in plan.frames if _is_rotor(f)]
+    if rotors:
+        tendon = ET.SubElement(root, "tendon")
+        for f in rotors:
+            t = ET.SubElement(tendon, "fixed", name=f"{f.name}_tendon")
+            ET.SubElement(t, "joint", joint=f.joint, coef="1")
+            for i, a in enumerate(f.coefficients):
+                if a != 0.0:
+                    ET.SubElement(t, "joint", joint=arm.joints[i].name, coef=_num(-a))
+    if (arm.drive is not None and arm.drive.loop_closures) or rotors:
         eq = ET.SubElement(root, "equality")
-        for lc in arm.drive.loop_closures:
+        for lc in arm.drive.loop_closures if arm.drive is not None else ():
             ET.SubElement(eq, "connect", name=lc.name, site1=f"{lc.name}_a", site2=f"{lc.name}_b")
+        for f in rotors:  # tendon length = its value at qpos0: the rotor angle is phi_k
+            ET.SubElement(eq, "tendon", name=f"{f.name}_held", tendon1=f"{f.name}_tendon")
     dh_hinges = [j.name for j in arm.joints]
     if actuators != "none":
         act = ET.SubElement(root, "actuator")
