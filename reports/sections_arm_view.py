@@ -149,6 +149,7 @@ def arm_view_figure(geo: Mapping[str, Any]) -> Figure:
     """One 3-D panel per pose (equal axes, metres): solids shaded, lumped links as bars with
     their mass, the skeleton (pivots, loop pins, tool) as thin lines, the tool point."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.ticker import MaxNLocator
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     poses = list(geo["poses"])
@@ -184,12 +185,14 @@ def arm_view_figure(geo: Mapping[str, Any]) -> Figure:
             if b["kind"] == "bar":
                 a, e = _bar_ends(b, name)
                 ax.plot(*np.c_[a, e], "-", color=colour_of(b), lw=3.5, solid_capstyle="round")
-                ax.text(*com, f" {b['mass_kg']:.3g} kg", fontsize=5.5, color="0.15")
+                ax.text(*com, f"  {b['mass_kg']:.3g} kg", fontsize=5.5, color="0.15", zorder=10)
             elif b["kind"] == "point":
                 ax.scatter(*com, s=14 + 30 * b["dimensions"]["diameter_m"] / 0.1,
                            color=colour_of(b), depthshade=False)  # fmt: skip
             elif b.get("role") == "counterweight":
-                ax.text(*com, f" {b['mass_kg']:.3g} kg", fontsize=5.5, color="0.15")
+                r = 0.5 * b["dimensions"].get("diameter_m", 0.0)
+                ax.text(*(com + np.array([0.0, 0.0, r + 0.02])), f"{b['mass_kg']:.3g} kg", fontsize=5.5,
+                        color="0.15", zorder=10, ha="center")  # fmt: skip
         tool = np.asarray(geo["tool"][name], float)
         ax.scatter(*tool, marker="x", color="black", s=14, depthshade=False)
         ax.set_xlim(mid[0] - half, mid[0] + half)
@@ -201,6 +204,9 @@ def arm_view_figure(geo: Mapping[str, Any]) -> Figure:
         ax.set_ylabel("y [m]", fontsize=6, labelpad=-8)
         ax.set_zlabel("z [m]", fontsize=6, labelpad=-8)
         ax.tick_params(labelsize=5, pad=-3)
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: the 3-D axes cost most
+            axis.set_major_locator(MaxNLocator(4))
+        ax.grid(False)
         title = "reference pose" if name == "reference" else "worst whole-arm decoupling"
         if pose.get("decoupling") is not None:
             title += f"\n|H12|/√(H11 H22) = {pose['decoupling']:.3g}"

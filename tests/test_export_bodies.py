@@ -169,3 +169,32 @@ def test_a_rotor_no_hinge_measures_gets_its_own_hinge(whole_arm_setup):
     mujoco.mj_forward(m, d)
     eq = d.efc_pos[d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY]
     assert np.abs(eq).max() == pytest.approx(0.01, rel=1e-9)
+
+
+def test_mujoco_reproduces_the_whole_arm_decoupling(whole_arm_setup):
+    """The summary's whole-arm figure (worst |H12|/sqrt(H11 H22) at the first payload, 0 kg)
+    from the MJCF alone: joints 2-3 of MuJoCo's mass matrix in actuator coordinates."""
+    from hsarm.arm_measures import whole_arm_block, workspace_q
+
+    setup, name = whole_arm_setup, "five_bar"
+    pb = setup.problems[name]
+    x = {v.name: v.start for v in pb.variables}
+    fa = pb.mechanism.forearm_link
+    x[fa.counterweight_mass], x[fa.counterweight_distance] = 2.5, 0.12
+    params = pb.parameters(x)
+    arm = built_arm(setup, name)
+    m = mujoco.MjModel.from_xml_string(mjcf_string(arm))
+    d = mujoco.MjData(m)
+    C = mjcf_coordinates(arm)
+    qadr = np.array([m.joint(n).qposadr[0] for n in C.joints])
+    vadr = np.array([m.joint(n).dofadr[0] for n in C.joints])
+    P, Mf, worst = arm.actuator_matrix, np.empty((m.nv, m.nv)), 0.0
+    for q in workspace_q(setup, pb):
+        d.qpos[qadr] = C.tree_positions(q)
+        mujoco.mj_forward(m, d)
+        mujoco.mj_fullM(m, d, Mf)
+        H = (P.T @ C.reduce_matrix(Mf[np.ix_(vadr, vadr)]) @ P)[1:3, 1:3]
+        worst = max(worst, abs(H[0, 1]) / np.sqrt(H[0, 0] * H[1, 1]))
+    block = whole_arm_block(setup, pb, params)
+    assert block["payload_kg"][0] == 0.0
+    assert worst == pytest.approx(block["decoupling_max"][0], abs=1e-10)

@@ -40,6 +40,20 @@ Two things differ from the URDF tree, both exact re-parameterisations:
   body (the thesis arm's link4) is merged into its only child body as an extra hinge
   at the frame's pose (MuJoCo composes the hinges of a body in order), which is exact.
 
+* *Rotor hinges.* A motor with reflected inertia whose actuator angle no hinge of the
+  tree measures (a two-link whose motor 3 turns the forearm's absolute angle
+  ``phi3 = q2 + q3``) gets a hinge of its own on the base, ``rotor<k>_joint``, whose
+  angle a fixed-tendon ``<equality><tendon>`` holds at ``phi_k``; its armature is
+  ``N^2 J_rotor``. MuJoCo needs mass on a moving body: the rotor body has the floor
+  1e-12 kg and 1e-13 kg m^2, the only inertia the export adds.
+
+**Designed bodies.** A body with a drawn shape (:mod:`hsarm_core.shapes`: a member's
+tube, a mounted part, a counterweight) is written as a body of its own, fixed to its
+frame: a URDF link ``<body>`` with the fixed joint ``<body>_fixed``, an MJCF child body
+without joints; each with its own inertial and a visual and collision geometry of its
+outer size (cylinder or box; MJCF geoms make no contacts). The other bodies of a frame
+are combined into the frame's inertial, as before.
+
 :func:`urdf_coordinates` and :func:`mjcf_coordinates` return the constant map
 ``q_tree = G q + g0`` from DH angles to each file's joint coordinates;
 ``M_tree_reduced = G^T M_tree G`` and ``tau = G^T tau_tree`` are the virtual-work
