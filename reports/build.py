@@ -236,8 +236,8 @@ def build_report(out_dir: str | Path, *, html: bool = True, pdf: bool = True) ->
     PdfWorker`: WeasyPrint's import and font loading overlap the figures), the figures in
     two processes (:func:`reports.render.render_pngs`).
 
-    Reads only the folder (``summary.json``, ``tables/*.csv``, ``cases.sqlite``,
-    ``study.yaml``); recomputes no design.
+    Reads only the folder (``summary.json``, ``tables/*.csv``,
+    ``tables/arm_geometry.json``, ``cases.sqlite``, ``study.yaml``); recomputes no design.
 
     Parameters
     ----------

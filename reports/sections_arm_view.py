@@ -89,6 +89,13 @@ def _cylinder_faces(c: np.ndarray, R: np.ndarray, r: float, L: float, n: int = 1
     return [*faces, list(lo), list(hi[::-1])]
 
 
+def _bore_faces(c: np.ndarray, R: np.ndarray, ri: float, L: float, n: int = 14) -> list:
+    """A tube's bore as a disc a hair outside each end cap (drawn darker)."""
+    t = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
+    ring = np.outer(np.cos(t), R[0]) * ri + np.outer(np.sin(t), R[1]) * ri
+    return [list(c + s * (0.5 * L + 1e-4) * R[2] + ring) for s in (-1.0, 1.0)]
+
+
 def _box_faces(c: np.ndarray, R: np.ndarray, size: Sequence[float]) -> list:
     h = [0.5 * s * R[k] for k, s in enumerate(size)]
     corners = {
@@ -118,6 +125,8 @@ def body_faces(body: Mapping[str, Any], pose: str) -> list:
     kind = body["kind"]
     if kind == "round_tube":
         return _cylinder_faces(c, R, 0.5 * d["outer_diameter_m"], d["length_m"])
+    if kind == "round_tube_bore":
+        return _bore_faces(c, R, 0.5 * d["outer_diameter_m"] - d["wall_m"], d["length_m"])
     if kind == "cylinder":
         return _cylinder_faces(c, R, 0.5 * d["diameter_m"], d["length_m"])
     if kind == "rectangular_tube":
@@ -173,6 +182,10 @@ def arm_view_figure(geo: Mapping[str, Any]) -> Figure:
             f = body_faces(b, name)
             faces += f
             colours += _shade(f, colour_of(b))
+            if b["kind"] == "round_tube":  # hollow: its bore at the ends
+                f = body_faces({**b, "kind": "round_tube_bore"}, name)
+                faces += f
+                colours += [tuple(0.45 * v for v in colour_of(b))] * len(f)
         if faces:
             ax.add_collection3d(
                 Poly3DCollection(faces, facecolors=colours, edgecolors="none", linewidths=0)

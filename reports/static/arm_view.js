@@ -51,7 +51,21 @@
         }
       }
     }
-    if (b.kind === "round_tube") cyl(d.outer_diameter_m / 2, d.length_m, 16);
+    function bore(r, L, n) {  /* a tube's bore at both ends, a hair outside the caps */
+      var dark = rgb.map(function (v) { return 0.45 * v; });
+      [-1, 1].forEach(function (sg) {
+        var q = [], e = add(c, R[2], sg * (L / 2 + 1e-4));
+        for (i = 0; i < n; i++) {
+          var t = 2 * Math.PI * i / n;
+          q.push(add(add(e, R[0], r * Math.cos(t)), R[1], r * Math.sin(t)));
+        }
+        out.push({pts: sg < 0 ? q.reverse() : q, n: [sg * R[2][0], sg * R[2][1], sg * R[2][2]], rgb: dark});
+      });
+    }
+    if (b.kind === "round_tube") {
+      cyl(d.outer_diameter_m / 2, d.length_m, 16);
+      bore(d.outer_diameter_m / 2 - d.wall_m, d.length_m, 16);
+    }
     else if (b.kind === "cylinder") cyl(d.diameter_m / 2, d.length_m, 14);
     else if (b.kind === "rectangular_tube") box([d.width_m, d.height_m, d.length_m]);
     return out;
@@ -118,7 +132,7 @@
         items.push({z: (a[2] + e[2]) / 2, line: [a, e], w: 7, stroke: "rgb(31,120,181)", label: b.mass_kg.toPrecision(3) + " kg", at: pr(pl.com)});
       } else if (b.kind === "point") {
         var p = pr(pl.com);
-        items.push({z: p[2], disc: p, rad: Math.max(3, s * b.dimensions.diameter_m / 2), fill: "rgba(140,140,153,0.85)"});
+        items.push({z: p[2], disc: p, rad: Math.max(3, s * b.dimensions.diameter_m / 2), fill: "rgba(140,140,153,0.45)"});
       }
       if (b.role === "counterweight") items.push({z: 1e9, text: b.mass_kg.toPrecision(3) + " kg", at: pr(pl.com)});
     });
