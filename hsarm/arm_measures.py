@@ -87,10 +87,7 @@ def stiffness_block(
     w = setup.spec.whole_arm
     payload, com = float(w.payload_range_kg[1]), w.payload_com_in_tool_m
     qs = workspace_q(setup, problem)
-    sag = max(
-        stf.static_deflection(arm, q, springs, payload=payload, payload_com=com).magnitude
-        for q in qs
-    )
+    sag = stf.static_deflections(arm, qs, springs, payload=payload, payload_com=com).magnitudes.max()
     f = stf.first_natural_frequency(arm, qs, springs, payload=payload, payload_com=com)
     return {
         "tip_deflection_mm": float(sag) * 1e3,

@@ -77,6 +77,7 @@ __all__ = [
     "LinkBeam",
     "NaturalFrequencies",
     "StaticDeflection",
+    "StaticDeflections",
     "actuator_compliances",
     "cantilever_compliance",
     "cantilever_point_load",
@@ -88,6 +89,7 @@ __all__ = [
     "member_tip_deflection",
     "natural_frequencies",
     "static_deflection",
+    "static_deflections",
     "tool_deflection",
 ]
 
@@ -345,23 +347,40 @@ def _links(links: Sequence[LinkBeam], n: int) -> np.ndarray:
     return c
 
 
-def _drive_deflection(drive: DriveStiffness, torque: float) -> float:
-    if callable(drive):
-        return float(np.asarray(drive(torque), dtype=float))
-    return 0.0 if math.isinf(drive) else torque / drive
+def _drive_deflections(drive: DriveStiffness, torque: np.ndarray) -> np.ndarray:
+    """Output deflection [rad] of one drive at each torque of ``torque`` (shape (N,)).
 
-
-def _drive_compliance(drive: DriveStiffness, torque: float) -> float:
-    """Tangent compliance ``d theta / d tau`` [rad/(N m)] at ``torque``."""
+    A callable is called once on the whole array; one that does not return an array of
+    the same shape (a scalar-only callable) is called per entry.
+    """
     if not callable(drive):
-        return 0.0 if math.isinf(drive) else 1.0 / drive
-    h = 1e-6 * max(1.0, abs(torque))
-    c = (_drive_deflection(drive, torque + h) - _drive_deflection(drive, torque - h)) / (2 * h)
-    if not (math.isfinite(c) and c >= 0.0):
+        return np.zeros_like(torque) if math.isinf(drive) else torque / drive
+    out = np.asarray(drive(torque), dtype=float)
+    if out.shape != torque.shape:
+        out = np.array([float(np.asarray(drive(float(t)), dtype=float)) for t in torque])
+    return out
+
+
+def _drive_compliances(drive: DriveStiffness, torque: np.ndarray) -> np.ndarray:
+    """Tangent compliance ``d theta / d tau`` [rad/(N m)] at each torque (shape (N,)).
+
+    A callable's by the central difference with step ``1e-6 max(1, |tau|)``.
+    """
+    if not callable(drive):
+        return np.full(torque.shape, 0.0 if math.isinf(drive) else 1.0 / drive)
+    h = 1e-6 * np.maximum(1.0, np.abs(torque))
+    c = (_drive_deflections(drive, torque + h) - _drive_deflections(drive, torque - h)) / (2 * h)
+    bad = ~(np.isfinite(c) & (c >= 0.0))
+    if np.any(bad):
         raise ModelError(
-            f"joint_stiffness: the deflection curve must rise with torque, slope {c:g}"
+            f"joint_stiffness: the deflection curve must rise with torque, slope {c[bad][0]:g}"
         )
     return c
+
+
+def _compliance_rows(drives: list[DriveStiffness], tau: np.ndarray) -> np.ndarray:
+    """Drive tangent compliances, shape (N, n), at the torques ``tau`` (N, n)."""
+    return np.stack([_drive_compliances(d, tau[:, j]) for j, d in enumerate(drives)], axis=1)
 
 
 def actuator_compliances(
@@ -379,11 +398,7 @@ def actuator_compliances(
     """
     drives = _drives(joint_stiffness, n)
     tau = np.zeros(n) if torque is None else np.asarray(torque, dtype=float).reshape(n)
-    c_link = _links(links, n)
-    return (
-        np.array([_drive_compliance(d, float(t)) for d, t in zip(drives, tau, strict=True)])
-        + c_link
-    )
+    return _compliance_rows(drives, tau[None])[0] + _links(links, n)
 
 
 # --- 2. static deflection -----------------------------------------------------------------------
@@ -432,9 +447,10 @@ def _single_q(arm: Arm, q: Any) -> np.ndarray:
 
 
 def _point_jacobian(arm: Arm, q: Any, point_in_tool: np.ndarray) -> Any:
-    """Jacobian (6, n) of a point fixed in the tool frame: ``J_v - [r]x J_w``, ``r = R p``.
+    """Jacobian of a point fixed in the tool frame: ``J_v - [r]x J_w``, ``r = R p``.
 
-    NumPy for a numeric q of shape (n,), CasADi for a symbolic column.
+    CasADi (6, n) for a symbolic column q; NumPy (N, 6, n) for numeric q of shape (N, n)
+    (one batched kinematics call for every configuration).
     """
     if B.is_casadi(q):
         J = jacobian(arm, q)
@@ -443,12 +459,20 @@ def _point_jacobian(arm: Arm, q: Any, point_in_tool: np.ndarray) -> Any:
             ca.horzcat(0.0, -r[2], r[1]), ca.horzcat(r[2], 0.0, -r[0]), ca.horzcat(-r[1], r[0], 0.0)
         )
         return ca.vertcat(J[:3, :] - skew @ J[3:, :], J[3:, :])
-    J = np.asarray(jacobian(arm, q), dtype=float)
-    R = np.asarray(forward_kinematics(arm, q), dtype=float)[:3, :3]
-    r = R @ point_in_tool
-    skew = np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+    J = np.asarray(jacobian(arm, q), dtype=float).reshape(-1, 6, arm.n_joints)
+    R = np.asarray(forward_kinematics(arm, q), dtype=float).reshape(-1, 4, 4)[:, :3, :3]
+    r = R @ point_in_tool  # (N, 3)
+    zero = np.zeros(r.shape[0])
+    skew = np.stack(
+        [
+            np.stack([zero, -r[:, 2], r[:, 1]], axis=1),
+            np.stack([r[:, 2], zero, -r[:, 0]], axis=1),
+            np.stack([-r[:, 1], r[:, 0], zero], axis=1),
+        ],
+        axis=1,
+    )
     out = J.copy()
-    out[:3] = J[:3] - skew @ J[3:]
+    out[:, :3] = J[:, :3] - skew @ J[:, 3:]
     return out
 
 
@@ -459,11 +483,29 @@ def _payload_com(payload_com: Any) -> np.ndarray:
     return arr
 
 
+def _payload(payload: Any) -> float:
+    payload = float(payload)
+    if not (math.isfinite(payload) and payload >= 0.0):
+        raise ModelError(f"payload_kg: must be >= 0, got {payload:g}")
+    return payload
+
+
+def _samples(arm: Arm, q_samples: Any) -> np.ndarray:
+    qs = np.asarray(q_samples, dtype=float)
+    if qs.ndim != 2 or qs.shape[1] != arm.n_joints or qs.shape[0] == 0:
+        raise ModelError(
+            f"q_samples: expected shape (N, {arm.n_joints}) with N >= 1, got {qs.shape}"
+        )
+    return qs
+
+
 def _held_torques(arm: Arm, q: Any, payload: float, pc: np.ndarray) -> tuple[Any, Any]:
     """Actuator torques under gravity + payload, and the payload point's actuator Jacobian.
 
-    ``tau = tau_g(q) - P^T J_p^T m_p g`` (in actuator coordinates), ``J_p P`` (6, n):
-    NumPy arrays for a numeric q, CasADi expressions for a symbolic one.
+    ``tau = tau_g(q) - P^T J_p^T m_p g`` (in actuator coordinates), ``J_p P``: for a
+    symbolic q CasADi expressions (n, 1) and (6, n); for numeric q of shape (N, n)
+    NumPy arrays (N, n) and (N, 6, n), every configuration in one batched call of
+    :func:`~hsarm_core.gravity_torques` and the kinematics.
     """
     P = arm.actuator_matrix
     tau = gravity_torques(arm, q, coordinates="actuator")
@@ -473,9 +515,9 @@ def _held_torques(arm: Arm, q: Any, payload: float, pc: np.ndarray) -> tuple[Any
             tau = tau - Jp[:3, :].T @ ca.DM(payload * arm.gravity)
         return tau, Jp
     Jp = _point_jacobian(arm, q, pc) @ P
-    tau = np.asarray(tau, dtype=float)
+    tau = np.asarray(tau, dtype=float).reshape(-1, arm.n_joints)
     if payload:
-        tau = tau - Jp[:3].T @ (payload * arm.gravity)
+        tau = tau - np.einsum("nij,i->nj", Jp[:, :3], payload * np.asarray(arm.gravity, float))
     return tau, Jp
 
 
@@ -513,8 +555,10 @@ def tool_deflection(
         )
     pc = _payload_com(payload_com)
     if not B.is_casadi(q):
-        q = _single_q(arm, q)
-    tau, Jp = _held_torques(arm, q, float(payload), pc)
+        tau, Jp = _held_torques(arm, _single_q(arm, q)[None], float(payload), pc)
+        tau, Jp = tau[0], Jp[0]
+    else:
+        tau, Jp = _held_torques(arm, q, float(payload), pc)
     if B.is_casadi(q) or any(B.is_casadi(c) for c in compliance):
         tau_c = tau if B.is_casadi(tau) else ca.DM(tau)
         dphi = ca.vertcat(*[-compliance[j] * tau_c[j] for j in range(n)])
@@ -522,6 +566,119 @@ def tool_deflection(
         return Jv @ dphi
     dphi = -np.array([float(c) for c in compliance]) * tau
     return Jp[:3] @ dphi
+
+
+@dataclass(frozen=True)
+class StaticDeflections:
+    """Static tool displacements at N configurations, with each source's part.
+
+    The batched :class:`StaticDeflection` (:func:`static_deflections`); the tool
+    translation is split exactly (it is linear in the actuator rotations) into one part
+    per drive and one per link beam: ``tool_displacement = per_drive.sum(1) +
+    per_link.sum(1)``.
+
+    Attributes
+    ----------
+    q : ndarray, shape (N, n) [rad]
+    torque : ndarray, shape (N, n) [N m]
+        Actuator torques held (gravity + payload).
+    drive_deflection, link_deflection : ndarray, shape (N, n) [rad]
+    tool_displacement, tool_rotation : ndarray, shape (N, 3) [m], [rad]
+    per_drive : ndarray, shape (N, n, 3) [m]
+        Tool translation from each actuator's drive (``J_p P e_j d phi_drive,j``).
+    per_link : ndarray, shape (N, L, 3) [m]
+        Tool translation from each link beam, in the order of ``links``.
+    link_names : tuple of str
+        The members' names of the link beams.
+    """
+
+    q: np.ndarray
+    torque: np.ndarray
+    drive_deflection: np.ndarray
+    link_deflection: np.ndarray
+    tool_displacement: np.ndarray
+    tool_rotation: np.ndarray
+    per_drive: np.ndarray
+    per_link: np.ndarray
+    link_names: tuple[str, ...] = ()
+
+    @property
+    def magnitudes(self) -> np.ndarray:
+        """``|dx|`` at each configuration [m], shape (N,)."""
+        return np.linalg.norm(self.tool_displacement, axis=1)
+
+    @property
+    def worst(self) -> int:
+        """Index of the configuration with the largest ``|dx|``."""
+        return int(np.argmax(self.magnitudes))
+
+    def at(self, k: int) -> StaticDeflection:
+        """The :class:`StaticDeflection` of configuration ``k``."""
+        return StaticDeflection(
+            q=self.q[k],
+            torque=self.torque[k],
+            drive_deflection=self.drive_deflection[k],
+            link_deflection=self.link_deflection[k],
+            tool_displacement=self.tool_displacement[k],
+            tool_rotation=self.tool_rotation[k],
+            from_drives=self.per_drive[k].sum(axis=0),
+            from_links=self.per_link[k].sum(axis=0),
+        )
+
+
+def static_deflections(
+    arm: Arm,
+    q_samples: Any,
+    joint_stiffness: Any,
+    *,
+    links: Sequence[LinkBeam] = (),
+    payload: float = 0.0,
+    payload_com: Any = (0.0, 0.0, 0.0),
+) -> StaticDeflections:
+    """:func:`static_deflection` at every configuration of ``q_samples`` at once.
+
+    The gravity torques and the payload point's Jacobian come from one batched call
+    each (:func:`~hsarm_core.gravity_torques`, :func:`~hsarm_core.jacobian` on (N, n)
+    arrays), a callable drive is called once on the (N,) torques.
+
+    Parameters
+    ----------
+    arm : Arm
+    q_samples : ndarray, shape (N, n) [rad]
+    joint_stiffness, links, payload, payload_com
+        As for :func:`static_deflection`.
+
+    Returns
+    -------
+    StaticDeflections
+    """
+    n = arm.n_joints
+    qs = _samples(arm, q_samples)
+    payload = _payload(payload)
+    pc = _payload_com(payload_com)
+    drives = _drives(joint_stiffness, n)
+    _links(links, n)  # checks
+    tau, Jp = _held_torques(arm, qs, payload, pc)
+    d_drive = -np.stack([_drive_deflections(d, tau[:, j]) for j, d in enumerate(drives)], axis=1)
+    per_link = np.zeros((qs.shape[0], len(links), 6))
+    for i, lb in enumerate(links):
+        per_link[:, i] = (
+            Jp[:, :, lb.actuator] * (-float(lb.compliance) * tau[:, lb.actuator])[:, None]
+        )
+    d_link = -_links(links, n) * tau
+    per_drive = Jp * d_drive[:, None, :]  # (N, 6, n): column j is drive j's part
+    total = np.einsum("nij,nj->ni", Jp, d_drive) + np.einsum("nij,nj->ni", Jp, d_link)
+    return StaticDeflections(
+        q=qs,
+        torque=tau,
+        drive_deflection=d_drive,
+        link_deflection=d_link,
+        tool_displacement=total[:, :3],
+        tool_rotation=total[:, 3:],
+        per_drive=np.transpose(per_drive[:, :3, :], (0, 2, 1)),
+        per_link=per_link[:, :, :3],
+        link_names=tuple(lb.member.name for lb in links),
+    )
 
 
 def static_deflection(
@@ -556,29 +713,12 @@ def static_deflection(
     Returns
     -------
     StaticDeflection
+        The one configuration of :func:`static_deflections`.
     """
-    n = arm.n_joints
     q = _single_q(arm, q)
-    payload = float(payload)
-    if not (math.isfinite(payload) and payload >= 0.0):
-        raise ModelError(f"payload_kg: must be >= 0, got {payload:g}")
-    pc = _payload_com(payload_com)
-    drives = _drives(joint_stiffness, n)
-    c_link = _links(links, n)
-    tau, Jp = _held_torques(arm, q, payload, pc)
-    d_drive = -np.array([_drive_deflection(d, float(t)) for d, t in zip(drives, tau, strict=True)])
-    d_link = -c_link * tau
-    from_drives, from_links = Jp @ d_drive, Jp @ d_link
-    return StaticDeflection(
-        q=q,
-        torque=tau,
-        drive_deflection=d_drive,
-        link_deflection=d_link,
-        tool_displacement=from_drives[:3] + from_links[:3],
-        tool_rotation=from_drives[3:] + from_links[3:],
-        from_drives=from_drives[:3],
-        from_links=from_links[:3],
-    )
+    return static_deflections(
+        arm, q[None], joint_stiffness, links=links, payload=payload, payload_com=payload_com
+    ).at(0)
 
 
 # --- 3. natural frequencies ---------------------------------------------------------------------
@@ -675,35 +815,20 @@ def natural_frequencies(
     ModelError
         For bad input, or a mass matrix that is singular on the flexible coordinates.
     """
-    n = arm.n_joints
     q = _single_q(arm, q)
-    if drive_torque not in ("static", "zero"):
-        raise ModelError(f"drive_torque: expected 'static' or 'zero', got {drive_torque!r}")
-    payload = float(payload)
-    if not (math.isfinite(payload) and payload >= 0.0):
-        raise ModelError(f"payload_kg: must be >= 0, got {payload:g}")
-    pc = _payload_com(payload_com)
-    loaded = arm.with_payload(payload, pc) if payload > 0.0 else arm
-    tau = None
-    if drive_torque == "static":
-        tau, _ = _held_torques(arm, q, payload, pc)
-    c = actuator_compliances(joint_stiffness, n, links=links, torque=tau)
-    flex = np.flatnonzero(c > 0.0)
-    if flex.size == 0:
-        raise ModelError("joint_stiffness: every actuator is rigid; there is nothing to vibrate")
-    M = np.asarray(
-        mass_matrix(loaded, q, coordinates="actuator", include_drive_inertia=include_drive_inertia),
-        dtype=float,
-    )
+    c, M = _vibration_setup(
+        arm, q[None], joint_stiffness, links, payload, payload_com, include_drive_inertia,
+        drive_torque,
+    )  # fmt: skip
+    c, M = c[0], M[0]
+    n = arm.n_joints
+    flex = _flexible(c)
     Mf = M[np.ix_(flex, flex)]
     Kf = np.diag(1.0 / c[flex])
     try:
         w2, V = scipy.linalg.eigh(Kf, Mf)
     except np.linalg.LinAlgError as exc:
-        raise ModelError(
-            "mass matrix: singular on the flexible actuators "
-            f"{[int(j) for j in flex]} (a coordinate without inertia); make it rigid (inf)"
-        ) from exc
+        raise _singular(flex) from exc
     modes = np.zeros((n, flex.size))
     modes[flex] = V
     with np.errstate(divide="ignore"):
@@ -716,10 +841,94 @@ def natural_frequencies(
     )
 
 
+def _flexible(c: np.ndarray) -> np.ndarray:
+    flex = np.flatnonzero(c > 0.0)
+    if flex.size == 0:
+        raise ModelError("joint_stiffness: every actuator is rigid; there is nothing to vibrate")
+    return flex
+
+
+def _singular(flex: np.ndarray) -> ModelError:
+    return ModelError(
+        "mass matrix: singular on the flexible actuators "
+        f"{[int(j) for j in flex]} (a coordinate without inertia); make it rigid (inf)"
+    )
+
+
+def _vibration_setup(
+    arm: Arm, qs: np.ndarray, joint_stiffness: Any, links: Sequence[LinkBeam], payload: Any,
+    payload_com: Any, include_drive_inertia: bool, drive_torque: str,
+) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Compliances (N, n) and actuator-space mass matrices (N, n, n) at configurations qs.
+
+    One batched call each of the gravity torques (for a callable drive's tangent at the
+    static torque) and of the loaded arm's mass matrix.
+    """
+    n = arm.n_joints
+    if drive_torque not in ("static", "zero"):
+        raise ModelError(f"drive_torque: expected 'static' or 'zero', got {drive_torque!r}")
+    payload = _payload(payload)
+    pc = _payload_com(payload_com)
+    drives = _drives(joint_stiffness, n)
+    c_link = _links(links, n)
+    if drive_torque == "static":
+        tau, _ = _held_torques(arm, qs, payload, pc)
+    else:
+        tau = np.zeros(qs.shape)
+    c = _compliance_rows(drives, tau) + c_link
+    loaded = arm.with_payload(payload, pc) if payload > 0.0 else arm
+    M = np.asarray(
+        mass_matrix(
+            loaded, qs, coordinates="actuator", include_drive_inertia=include_drive_inertia
+        ),
+        dtype=float,
+    ).reshape(-1, n, n)
+    return c, M
+
+
+def _first_frequencies(c: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """The first natural frequency [Hz] at each of N configurations, shape (N,).
+
+    ``K v = w^2 M v`` with ``K = diag(1 / c)`` on the flexible coordinates is, with
+    ``D = diag(sqrt(c))``, the standard symmetric problem ``D M D u = mu u``,
+    ``mu = 1 / w^2``: the first frequency is the largest ``mu``
+    (:func:`numpy.linalg.eigvalsh` over the batch). A batched Cholesky factorisation
+    checks that M is positive definite (what :func:`scipy.linalg.eigh` needs).
+    Configurations whose set of flexible coordinates differs are solved one by one.
+    """
+    flex_rows = c > 0.0
+    if not np.all(flex_rows == flex_rows[0]):
+        out = np.empty(c.shape[0])
+        for i in range(c.shape[0]):
+            flex = _flexible(c[i])
+            try:
+                w2 = scipy.linalg.eigh(
+                    np.diag(1.0 / c[i, flex]), M[i][np.ix_(flex, flex)], eigvals_only=True
+                )
+            except np.linalg.LinAlgError as exc:
+                raise _singular(flex) from exc
+            out[i] = math.sqrt(max(w2[0], 0.0)) / (2.0 * math.pi)
+        return out
+    flex = _flexible(c[0])
+    Mf = M[:, flex][:, :, flex]
+    try:
+        np.linalg.cholesky(Mf)
+    except np.linalg.LinAlgError as exc:
+        raise _singular(flex) from exc
+    d = np.sqrt(c[:, flex])
+    mu = np.linalg.eigvalsh(d[:, :, None] * Mf * d[:, None, :])[:, -1]
+    return np.sqrt(1.0 / mu) / (2.0 * math.pi)
+
+
 def first_natural_frequency(
     arm: Arm, q_samples: Any, joint_stiffness: Any, **kwargs: Any
 ) -> FirstNaturalFrequency:
     """The worst (lowest) first natural frequency over configurations ``q_samples``.
+
+    Every configuration at once: the gravity torques and mass matrices in one batched
+    call each, the eigenvalues by :func:`numpy.linalg.eigvalsh` over the batch
+    (:func:`_first_frequencies`); the mode shape of the worst configuration from
+    :func:`natural_frequencies` there.
 
     Parameters
     ----------
@@ -727,7 +936,7 @@ def first_natural_frequency(
     q_samples : ndarray, shape (N, n) [rad]
     joint_stiffness : as for :func:`natural_frequencies`
     **kwargs
-        Passed to :func:`natural_frequencies` (``links``, ``payload``, ``payload_com``,
+        As for :func:`natural_frequencies` (``links``, ``payload``, ``payload_com``,
         ``include_drive_inertia``, ``drive_torque``); unknown keywords raise.
 
     Returns
@@ -740,18 +949,22 @@ def first_natural_frequency(
         raise ModelError(
             f"first_natural_frequency: unknown keyword {unknown[0]!r} (allowed: {', '.join(sorted(allowed))})"
         )
-    qs = np.asarray(q_samples, dtype=float)
-    if qs.ndim != 2 or qs.shape[1] != arm.n_joints or qs.shape[0] == 0:
-        raise ModelError(
-            f"q_samples: expected shape (N, {arm.n_joints}) with N >= 1, got {qs.shape}"
-        )
-    results = [natural_frequencies(arm, q, joint_stiffness, **kwargs) for q in qs]
-    firsts = np.array([r.first for r in results])
+    qs = _samples(arm, q_samples)
+    opts = {
+        "links": (), "payload": 0.0, "payload_com": (0.0, 0.0, 0.0),
+        "include_drive_inertia": False, "drive_torque": "static", **kwargs,
+    }  # fmt: skip
+    c, M = _vibration_setup(
+        arm, qs, joint_stiffness, opts["links"], opts["payload"], opts["payload_com"],
+        opts["include_drive_inertia"], opts["drive_torque"],
+    )  # fmt: skip
+    firsts = _first_frequencies(c, M)
     k = int(np.argmin(firsts))
+    worst = natural_frequencies(arm, qs[k], joint_stiffness, **kwargs)
     return FirstNaturalFrequency(
         frequency=float(firsts[k]),
         q=qs[k],
-        mode_shape=results[k].mode_shapes[:, 0],
+        mode_shape=worst.mode_shapes[:, 0],
         frequencies=firsts,
         samples=qs,
     )
