@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pandas as pd
 
 from design.handoff import design_to_arm
 from design.objectives import Evaluation, whole_arm_measures
@@ -27,7 +28,10 @@ __all__ = [
     "MEASURES_METADATA",
     "DecouplingCost",
     "decoupling_cost",
+    "member_links",
+    "six_vs_five_equal_mass",
     "stiffness_block",
+    "stiffness_breakdown",
     "whole_arm_block",
     "workspace_q",
 ]
@@ -78,22 +82,147 @@ def whole_arm_block(
     return whole_arm_measures(ev)
 
 
+def member_links(problem: DesignProblem, params: dict[str, float]) -> tuple[list[stf.Link], str]:
+    """The compliant links of a design: its member links as ``hsarm_core.stiffness`` springs.
+
+    The upper arm a :class:`~hsarm_core.stiffness.LinkBeam` on actuator 2 (index 1), the
+    forearm one on actuator 3 (index 2); in a parallel drive, each coupler a
+    :class:`~hsarm_core.stiffness.CouplerPath` of actuator 3 kept parallel to the upper
+    arm: the crank's lever ``l3`` (the six-bar's second coupler: its lever ``l6p`` on the
+    crank's extension, the crank's section), the coupler's stretch, the forearm's lever
+    (the forearm's section). A link given lumped (no section) is rigid, and so is a
+    coupler path missing the crank's or the forearm's member. Returns the links and a
+    sentence saying which parts are rigid.
+    """
+    mech = problem.mechanism
+    full = {**problem.fixed, **params}
+    by_role = {mech.link(ml.link).role: ml.member(mech, full) for ml in problem.members}
+    links: list[stf.Link] = []
+    for role, actuator in (("upper_arm", 1), ("forearm", 2)):
+        if role in by_role:
+            links.append(stf.LinkBeam(by_role[role], actuator))
+    couplers = [(lk.role, lk) for lk in mech.links if lk.role in ("coupler", "second_coupler")]
+    rigid = [lk.id for lk in mech.links if lk.role not in by_role]
+    crank = next((lk for lk in mech.links if lk.role == "crank"), None)
+    for role, lk in couplers:
+        if role not in by_role or "crank" not in by_role or "forearm" not in by_role:
+            continue
+        lever = full[crank.length] if role == "coupler" else full["l6p"]
+        links.append(
+            stf.CouplerPath(
+                by_role["crank"], by_role[role], by_role["forearm"], float(lever), 2, 1,
+                name=f"{role.replace('_', ' ')} {lk.id} path",
+            )
+        )  # fmt: skip
+    note = (
+        f"links {', '.join(rigid)} rigid (given lumped, no section)"
+        if rigid
+        else "every link compliant"
+    )
+    return links, note
+
+
+@dataclass(frozen=True)
+class _StiffnessCase:
+    arm: Any
+    springs: list[Any]
+    links: list[stf.Link]
+    payload: float
+    com: Any
+    qs: np.ndarray
+    note: str
+
+    def deflections(self) -> stf.StaticDeflections:
+        return stf.static_deflections(
+            self.arm, self.qs, self.springs, links=self.links, payload=self.payload,
+            payload_com=self.com,
+        )  # fmt: skip
+
+    def frequency(self) -> stf.FirstNaturalFrequency:
+        return stf.first_natural_frequency(
+            self.arm, self.qs, self.springs, links=self.links, payload=self.payload,
+            payload_com=self.com,
+        )  # fmt: skip
+
+
+def _case(setup: StudySetup, problem: DesignProblem, params: dict[str, float]) -> _StiffnessCase:
+    arm = design_to_arm(setup.arm, problem.mechanism, problem.mechanism_parameters(params))
+    w = setup.spec.whole_arm
+    links, note = member_links(problem, params)
+    return _StiffnessCase(
+        arm, [h.drive.deflection for h in setup.hardware], links, float(w.payload_range_kg[1]),
+        w.payload_com_in_tool_m, workspace_q(setup, problem), note,
+    )  # fmt: skip
+
+
 def stiffness_block(
     setup: StudySetup, problem: DesignProblem, params: dict[str, float]
 ) -> dict[str, Any]:
-    """``{"tip_deflection_mm", "first_natural_frequency_hz"}`` (module docstring)."""
-    arm = design_to_arm(setup.arm, problem.mechanism, problem.mechanism_parameters(params))
-    springs = [h.drive.deflection for h in setup.hardware]
-    w = setup.spec.whole_arm
-    payload, com = float(w.payload_range_kg[1]), w.payload_com_in_tool_m
-    qs = workspace_q(setup, problem)
-    sag = stf.static_deflections(arm, qs, springs, payload=payload, payload_com=com).magnitudes.max()
-    f = stf.first_natural_frequency(arm, qs, springs, payload=payload, payload_com=com)
+    """``{"tip_deflection_mm", "first_natural_frequency_hz", "payload_kg"}`` (module docstring)."""
+    case = _case(setup, problem, params)
+    sag = case.deflections().magnitudes.max()
     return {
         "tip_deflection_mm": float(sag) * 1e3,
-        "first_natural_frequency_hz": float(f.frequency),
-        "payload_kg": payload,
+        "first_natural_frequency_hz": float(case.frequency().frequency),
+        "payload_kg": case.payload,
     }
+
+
+def stiffness_breakdown(
+    setup: StudySetup, problem: DesignProblem, params: dict[str, float], mechanism: str
+) -> pd.DataFrame:
+    """The tip deflection at its worst configuration, one row per source (drive or link).
+
+    Columns: ``mechanism``, ``source`` (``joint 2 drive (<part>)``, a link beam's member
+    name or a coupler-path group), ``kind`` (``drive torsion``, ``link bending``,
+    ``coupler path``), ``actuator`` (1-based joint), ``dx_m``, ``dy_m``, ``dz_m`` (its
+    part of the tool translation [m]), ``magnitude_mm``, ``along_total_mm`` (its
+    projection on the total deflection's direction: these add up to the total),
+    ``share`` (``along_total / total``), ``theta2_deg``, ``theta3_deg`` (the worst
+    configuration, DH), ``payload_kg``; a last row ``total``. The parts add exactly
+    (the deflection is linear in the actuator rotations, hsarm_core.stiffness).
+    """
+    case = _case(setup, problem, params)
+    sd = case.deflections()
+    k = sd.worst
+    total = sd.tool_displacement[k]
+    mag = float(np.linalg.norm(total))
+    u = total / mag if mag > 0 else np.zeros(3)
+    rows = []
+    for j, h in enumerate(setup.hardware):
+        rows.append((f"joint {j + 1} drive ({h.drive.name})", "drive torsion", j + 1,
+                     sd.per_drive[k, j]))  # fmt: skip
+    for i, (lb, name) in enumerate(zip(_terms_kinds(case.links), sd.link_names, strict=True)):
+        rows.append((name, lb[0], lb[1] + 1, sd.per_link[k, i]))
+    rows.append(("total", "total", 0, total))
+    q = sd.q[k]
+    return pd.DataFrame(
+        [
+            {
+                "mechanism": mechanism, "source": src, "kind": kind, "actuator": act,
+                "dx_m": v[0], "dy_m": v[1], "dz_m": v[2],
+                "magnitude_mm": float(np.linalg.norm(v)) * 1e3,
+                "along_total_mm": float(v @ u) * 1e3,
+                "share": float(v @ u) / mag if mag > 0 else 0.0,
+                "theta2_deg": float(np.degrees(q[1])), "theta3_deg": float(np.degrees(q[2])),
+                "payload_kg": case.payload, "rigid": case.note,
+            }
+            for src, kind, act, v in rows
+        ]
+    )  # fmt: skip
+
+
+def _terms_kinds(links: list[stf.Link]) -> list[tuple[str, int]]:
+    """``(kind, actuator)`` of each term of ``StaticDeflections.per_link`` (its order)."""
+    out: list[tuple[str, int]] = []
+    seen: set[int] = set()
+    for lb in links:
+        if isinstance(lb, stf.LinkBeam):
+            out.append(("link bending", lb.actuator))
+        elif lb.actuator not in seen:
+            seen.add(lb.actuator)
+            out.append(("coupler path", lb.actuator))
+    return out
 
 
 @dataclass(frozen=True)
@@ -152,3 +281,94 @@ def decoupling_cost(
             "decoupling_max": o.get("decoupling_max"),
         }
     return DecouplingCost(out, dict(variants))
+
+
+@dataclass(frozen=True)
+class EqualMassStiffness:
+    """A finding: the six-bar against the five-bar at equal moving mass (``to_dict``)."""
+
+    data: dict[str, Any]
+
+    def to_dict(self) -> dict[str, Any]:
+        return dict(self.data)
+
+
+EQUAL_MASS_METHOD = (
+    "The six-bar built from the five-bar's optimum: the same lengths, upper arm, crank, "
+    "forearm, mounted parts and counterweight; its two couplers (links 4 and 6) of the "
+    "five-bar coupler's outer diameter, each with the wall that gives half the five-bar "
+    "coupler's cross-section (the same coupler mass in total), so the moving mass is the "
+    "five-bar's; link 6 pivoted at the study's l6p. Both evaluated as the stiffness block "
+    "(drives by their three-slope curves, member links as Euler-Bernoulli beams, each "
+    "coupler path's lever bending and stretch; worst over the workspace, largest payload). "
+    "The six-bar so built is not decoupled (link 6 adds -m6 l6p g6 to H12, (2.5.3)); the "
+    "crank's extension behind the shoulder that carries link 6 has no mass of its own in the "
+    "member model, and its lever has the crank's section."
+)
+
+
+def _half_area_wall(outer: float, wall: float) -> float:
+    """The wall of a round tube of outer diameter ``outer`` with half the area of ``wall``'s."""
+    area = 0.25 * np.pi * (outer**2 - (outer - 2.0 * wall) ** 2)
+    return float((outer - np.sqrt(outer**2 - 2.0 * area / np.pi)) / 2.0)
+
+
+def _equal_mass_six_bar(
+    five: DesignProblem, six: DesignProblem, p5: dict[str, float]
+) -> tuple[DesignProblem, dict[str, float]] | str:
+    """The six-bar problem and parameters of :data:`EQUAL_MASS_METHOD`, or why not."""
+    kinds = {ml.link: ml.section for ml in six.members}
+    if set(kinds) != {"2", "3", "4", "5", "6"} or set(kinds.values()) != {"round"}:
+        return "needs every six-bar link as a round tube member"
+    if {ml.link for ml in five.members} != {"2", "3", "4", "5"}:
+        return "needs every five-bar link as a member"
+    derived = {n for lk in six.mechanism.links for n in (lk.mass, lk.offset, lk.inertia)}
+    names = set(six.fixed) | set(six.variable_names)
+    values = {**six.fixed, **{v.name: float(v.start) for v in six.variables}}
+    values.update({k: float(v) for k, v in p5.items() if k in names and k not in derived})
+    wall = _half_area_wall(p5["outer_diameter_4"], p5["wall_4"])
+    values.update(outer_diameter_6=p5["outer_diameter_4"], wall_4=wall, wall_6=wall)
+    problem = six.replace(fixed={k: values[k] for k in six.fixed})
+    return problem, {
+        k: float(v)
+        for k, v in problem.parameters({n: values[n] for n in six.variable_names}).items()
+    }
+
+
+def six_vs_five_equal_mass(setup: StudySetup, results: dict[str, Any]) -> EqualMassStiffness | None:
+    """The source's "the six-bar is stiffer" (docs/source.md §3(e)) quantified at equal mass.
+
+    None unless the study designs both drives with member links and the five-bar's design
+    succeeded; the construction is :data:`EQUAL_MASS_METHOD`.
+    """
+    probs = setup.problems
+    if not {"five_bar", "six_bar"} <= set(probs) or not probs["six_bar"].members:
+        return None
+    r5 = results.get("five_bar")
+    if r5 is None or not r5.success or not r5.parameters:
+        return None
+    p5 = {k: float(v) for k, v in r5.parameters.items()}
+    built = _equal_mass_six_bar(probs["five_bar"], probs["six_bar"], p5)
+    if isinstance(built, str):
+        return EqualMassStiffness({"method": EQUAL_MASS_METHOD, "skipped": built})
+    six, p6 = built
+    out: dict[str, Any] = {"description": EQUAL_MASS_METHOD}
+    for name, pb, p in (("five_bar", probs["five_bar"], p5), ("six_bar", six, p6)):
+        st = stiffness_block(setup, pb, p)
+        bd = stiffness_breakdown(setup, pb, p, name)
+        out[name] = {
+            "moving_mass_kg": float(pb.evaluate(p)["objectives"]["moving_mass"]),
+            "tip_deflection_mm": st["tip_deflection_mm"],
+            "first_natural_frequency_hz": st["first_natural_frequency_hz"],
+            "coupler_paths_mm": float(bd.loc[bd["kind"] == "coupler path", "along_total_mm"].sum()),
+            "coupler_wall_mm": p["wall_4"] * 1e3,
+            "coupler_outer_diameter_mm": p["outer_diameter_4"] * 1e3,
+        }
+    f, s = out["five_bar"], out["six_bar"]
+    out["ratio_six_to_five"] = {
+        "tip_deflection": s["tip_deflection_mm"] / f["tip_deflection_mm"],
+        "first_natural_frequency": s["first_natural_frequency_hz"]
+        / f["first_natural_frequency_hz"],
+    }
+    out["payload_kg"] = float(setup.spec.whole_arm.payload_range_kg[1])
+    return EqualMassStiffness(out)

@@ -46,7 +46,14 @@ from design.tables import design_drawing_table, workspace_table
 from hsarm_core.errors import HsarmError, StudyConfigError
 from hsarm_core.io import atomic_write_bytes, atomic_write_json, atomic_write_text
 
-from .arm_measures import MEASURES_METADATA, decoupling_cost, stiffness_block, whole_arm_block
+from .arm_measures import (
+    MEASURES_METADATA,
+    decoupling_cost,
+    stiffness_block,
+    six_vs_five_equal_mass,
+    stiffness_breakdown,
+    whole_arm_block,
+)
 from .executor import Executor, make_executor
 from .recorder import Recorder, RecordingMap, interrupt_guard, task_key, to_jsonable
 from .resolve import StudySetup, build_problem, prepare_study
@@ -218,7 +225,9 @@ def _whole_arm_cost(run: _Run, results: dict[str, DesignResult]) -> dict[str, An
 def _findings(run: _Run, results: dict[str, DesignResult]) -> dict[str, Any]:
     problems = run.setup.problems
     if run.spec.constraints.decoupling_view == "whole_arm":
-        return _whole_arm_cost(run, results)
+        out = _whole_arm_cost(run, results)
+        equal = six_vs_five_equal_mass(run.setup, results)
+        return out if equal is None else {**out, "six_bar_vs_five_bar_equal_mass": equal}
     if not {"two_link", "five_bar"} <= set(problems) or not results["five_bar"].success:
         return {}
     two = problems["two_link"]
@@ -453,6 +462,30 @@ def _workspace_tables(run: _Run, results: dict[str, DesignResult]) -> None:
             design_drawing_table(problem.mechanism, stages.get("optimised", stages["initial"])),
             f"{name} links at theta2 = 60 deg, elbow = 90 deg, to scale",
         )
+
+
+def _stiffness_table(run: _Run, results: dict[str, DesignResult]) -> None:
+    """``tables/stiffness_breakdown.csv``: each optimum's tip deflection at its worst
+    configuration split into each drive's torsion and each link's bending
+    (hsarm.arm_measures.stiffness_breakdown)."""
+    frames = [
+        stiffness_breakdown(
+            run.setup, problem, {k: float(v) for k, v in results[name].parameters.items()}, name
+        )
+        for name, problem in run.setup.problems.items()
+        if results[name].parameters
+    ]
+    if not frames:
+        return
+    payload = float(run.spec.whole_arm.payload_range_kg[1])
+    run.write_table(
+        "stiffness_breakdown.csv",
+        pd.concat(frames, ignore_index=True),
+        f"static tool deflection of each optimum under gravity and the {payload:g} kg payload at "
+        "its worst workspace configuration, split into each harmonic drive's torsion "
+        "(three-slope curve) and each link's bending (Euler-Bernoulli; coupler paths: levers' "
+        "bending and the coupler's stretch); along_total_mm adds up to the total",
+    )
 
 
 def _hardware_rows(hardware: tuple[Any, ...]) -> list[dict[str, Any]]:
@@ -916,6 +949,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
         motion = _motion(run, chosen)
     with run.phase("tables"):
         _workspace_tables(run, results)
+        _stiffness_table(run, results)
         run.write_table(
             "comparison.csv",
             selection.table.reset_index(),

@@ -73,6 +73,7 @@ from .members import Member
 
 __all__ = [
     "BeamDeflection",
+    "CouplerPath",
     "FirstNaturalFrequency",
     "LinkBeam",
     "NaturalFrequencies",
@@ -304,6 +305,133 @@ class LinkBeam:
         return self.member.length / (self.factor * self.member.bending_stiffness(self.axis))
 
 
+@dataclass(frozen=True, slots=True)
+class CouplerPath:
+    r"""One load path of a parallelogram drive, from its actuator to the driven link.
+
+    The five-bar's joint-3 torque goes from the crank (a lever of length ``r`` on the
+    actuator) through the coupler (a pinned two-force member, kept parallel to another
+    actuator's link) to a lever of the same length on the driven link (the forearm); the
+    six-bar adds a second such path (docs/source.md §3(b), §3(c)). Its rotational
+    compliance at the actuator, for the torque ``tau`` the path carries::
+
+        c = r / (3 E I_crank) + r / (3 E I_follower) + 1 / (k_ax (r sin(gamma))^2)
+
+    the two levers as tip-loaded cantilevers (the bending part of the coupler force,
+    ``tau / r``, module docstring's ``3 E I / L`` with L = r) and the coupler's stretch
+    under its axial force ``F = tau / (r |sin gamma|)``, ``k_ax = E A / L``
+    (:attr:`~hsarm_core.members.Member.axial_stiffness`); ``gamma = phi_actuator -
+    phi_parallel_to`` the transmission angle between the crank and the coupler (absolute
+    actuator angles). Paths on the same actuator are in parallel (their stiffnesses add),
+    and the group is in series with the drive and the actuator's :class:`LinkBeam`\ s.
+    Left out: the pin bearings' radial compliance, the coupler's buckling and bending
+    under its own inertia, shear.
+
+    Parameters
+    ----------
+    crank : Member
+        Its section gives the actuator-side lever's ``E I``.
+    coupler : Member
+        Its ``E A / L`` (axial).
+    follower : Member
+        Its section gives the driven-side lever's ``E I``.
+    lever : float [m]
+        ``r``, the same on both sides (a parallelogram).
+    actuator : int
+        The driving actuator (0-based), whose torque the path carries.
+    parallel_to : int
+        The actuator whose link the coupler stays parallel to.
+    axis : {'y', 'z'}
+        The bending axis of the levers' sections.
+    name : str
+    """
+
+    crank: Member
+    coupler: Member
+    follower: Member
+    lever: float
+    actuator: int
+    parallel_to: int
+    axis: str = "z"
+    name: str = "coupler path"
+
+    def __post_init__(self) -> None:
+        f = f"links.{self.name}"
+        if self.axis not in ("y", "z"):
+            raise ModelError(f"{f}.axis: expected 'y' or 'z', got {self.axis!r}")
+        for k in ("actuator", "parallel_to"):
+            v = getattr(self, k)
+            if not (isinstance(v, int) and v >= 0):
+                raise ModelError(f"{f}.{k}: expected an index >= 0, got {v!r}")
+        if self.actuator == self.parallel_to:
+            raise ModelError(f"{f}.parallel_to: must differ from the actuator {self.actuator}")
+        if not (math.isfinite(self.lever) and self.lever > 0):
+            raise ModelError(f"{f}.lever: must be > 0 m, got {self.lever!r}")
+
+    def compliance(self, gamma: Any) -> np.ndarray:
+        """``c(gamma)`` [rad/(N m)] at transmission angles ``gamma`` [rad] (class docstring)."""
+        r = float(self.lever)
+        bend = r / (3.0 * float(self.crank.bending_stiffness(self.axis))) + r / (
+            3.0 * float(self.follower.bending_stiffness(self.axis))
+        )
+        arm = r * np.sin(np.asarray(gamma, dtype=float))
+        with np.errstate(divide="ignore"):
+            return bend + 1.0 / (float(self.coupler.axial_stiffness) * arm * arm)
+
+
+Link = LinkBeam | CouplerPath
+
+
+def _link_terms(
+    arm: Arm, qs: np.ndarray, links: Sequence[Link]
+) -> list[tuple[str, int, np.ndarray]]:
+    """``(label, actuator, compliance (N,))`` of each link beam and of each actuator's group
+    of coupler paths (in parallel), in the order of ``links``."""
+    n = arm.n_joints
+    terms: list[tuple[str, int, np.ndarray]] = []
+    groups: dict[int, list[CouplerPath]] = {}
+    phi = None
+    for lb in links:
+        if not isinstance(lb, (LinkBeam, CouplerPath)):
+            raise ModelError(
+                f"links: expected LinkBeam or CouplerPath entries, got {type(lb).__name__}"
+            )
+        name = lb.member.name if isinstance(lb, LinkBeam) else lb.name
+        for k in ("actuator", "parallel_to") if isinstance(lb, CouplerPath) else ("actuator",):
+            if getattr(lb, k) >= n:
+                raise ModelError(
+                    f"links.{name}.{k}: must be < {n} (the arm's actuators), got {getattr(lb, k)}"
+                )
+        if isinstance(lb, LinkBeam):
+            terms.append((name, lb.actuator, np.full(qs.shape[0], float(lb.compliance))))
+            continue
+        if lb.actuator not in groups:
+            groups[lb.actuator] = []
+            terms.append(("", lb.actuator, np.empty(0)))  # placeholder, filled below
+        groups[lb.actuator].append(lb)
+    if groups:
+        from .dynamics import joint_to_actuator
+
+        phi = joint_to_actuator(arm, qs)
+    out = []
+    for label, a, c in terms:
+        if label:
+            out.append((label, a, c))
+            continue
+        paths = groups[a]
+        stiff = sum(1.0 / p.compliance(phi[:, a] - phi[:, p.parallel_to]) for p in paths)
+        out.append((" || ".join(p.name for p in paths), a, 1.0 / stiff))
+    return out
+
+
+def _link_compliance(n: int, terms: list[tuple[str, int, np.ndarray]], N: int) -> np.ndarray:
+    """Total link compliance per actuator, shape (N, n)."""
+    c = np.zeros((N, n))
+    for _, a, ct in terms:
+        c[:, a] += ct
+    return c
+
+
 # --- drives -----------------------------------------------------------------------------------
 
 
@@ -337,6 +465,11 @@ def _drives(joint_stiffness: Any, n: int) -> list[DriveStiffness]:
 def _links(links: Sequence[LinkBeam], n: int) -> np.ndarray:
     c = np.zeros(n)
     for lb in links:
+        if isinstance(lb, CouplerPath):
+            raise ModelError(
+                f"links.{lb.name}: a CouplerPath depends on the configuration; give the arm "
+                "and q (static_deflection, natural_frequencies)"
+            )
         if not isinstance(lb, LinkBeam):
             raise ModelError(f"links: expected LinkBeam entries, got {type(lb).__name__}")
         if lb.actuator >= n:
@@ -631,7 +764,7 @@ def static_deflections(
     q_samples: Any,
     joint_stiffness: Any,
     *,
-    links: Sequence[LinkBeam] = (),
+    links: Sequence[Link] = (),
     payload: float = 0.0,
     payload_com: Any = (0.0, 0.0, 0.0),
 ) -> StaticDeflections:
@@ -657,15 +790,13 @@ def static_deflections(
     payload = _payload(payload)
     pc = _payload_com(payload_com)
     drives = _drives(joint_stiffness, n)
-    _links(links, n)  # checks
+    terms = _link_terms(arm, qs, links)
     tau, Jp = _held_torques(arm, qs, payload, pc)
     d_drive = -np.stack([_drive_deflections(d, tau[:, j]) for j, d in enumerate(drives)], axis=1)
-    per_link = np.zeros((qs.shape[0], len(links), 6))
-    for i, lb in enumerate(links):
-        per_link[:, i] = (
-            Jp[:, :, lb.actuator] * (-float(lb.compliance) * tau[:, lb.actuator])[:, None]
-        )
-    d_link = -_links(links, n) * tau
+    per_link = np.zeros((qs.shape[0], len(terms), 6))
+    for i, (_, a, ct) in enumerate(terms):
+        per_link[:, i] = Jp[:, :, a] * (-ct * tau[:, a])[:, None]
+    d_link = -_link_compliance(n, terms, qs.shape[0]) * tau
     per_drive = Jp * d_drive[:, None, :]  # (N, 6, n): column j is drive j's part
     total = np.einsum("nij,nj->ni", Jp, d_drive) + np.einsum("nij,nj->ni", Jp, d_link)
     return StaticDeflections(
@@ -677,7 +808,7 @@ def static_deflections(
         tool_rotation=total[:, 3:],
         per_drive=np.transpose(per_drive[:, :3, :], (0, 2, 1)),
         per_link=per_link[:, :, :3],
-        link_names=tuple(lb.member.name for lb in links),
+        link_names=tuple(t[0] for t in terms),
     )
 
 
@@ -686,7 +817,7 @@ def static_deflection(
     q: Any,
     joint_stiffness: Any,
     *,
-    links: Sequence[LinkBeam] = (),
+    links: Sequence[Link] = (),
     payload: float = 0.0,
     payload_com: Any = (0.0, 0.0, 0.0),
 ) -> StaticDeflection:
@@ -703,8 +834,10 @@ def static_deflection(
         Drive stiffness at the actuator output [N m/rad] (``math.inf``: rigid), or a
         callable output torque [N m] -> output deflection [rad] (e.g.
         ``HarmonicDrive.deflection``, the three-slope curve).
-    links : sequence of LinkBeam
-        Link members as equivalent rotational springs in series with the drives.
+    links : sequence of LinkBeam or CouplerPath
+        Link members as equivalent rotational springs in series with the drives (a
+        :class:`CouplerPath` depends on the configuration; paths on one actuator are in
+        parallel).
     payload : float [kg]
         Point mass at ``payload_com`` (tool frame), loading the arm through the tool
         Jacobian.
@@ -780,7 +913,7 @@ def natural_frequencies(
     q: Any,
     joint_stiffness: Any,
     *,
-    links: Sequence[LinkBeam] = (),
+    links: Sequence[Link] = (),
     payload: float = 0.0,
     payload_com: Any = (0.0, 0.0, 0.0),
     include_drive_inertia: bool = False,
@@ -795,7 +928,7 @@ def natural_frequencies(
     joint_stiffness : float, or sequence of (float or callable)
         As for :func:`static_deflection`; a callable's tangent stiffness is taken at the
         torque chosen by ``drive_torque``.
-    links : sequence of LinkBeam
+    links : sequence of LinkBeam or CouplerPath
     payload : float [kg]
         Added to the mass matrix (and to the static torque) at ``payload_com`` (tool frame).
     payload_com : sequence of 3 [m]
@@ -856,7 +989,7 @@ def _singular(flex: np.ndarray) -> ModelError:
 
 
 def _vibration_setup(
-    arm: Arm, qs: np.ndarray, joint_stiffness: Any, links: Sequence[LinkBeam], payload: Any,
+    arm: Arm, qs: np.ndarray, joint_stiffness: Any, links: Sequence[Link], payload: Any,
     payload_com: Any, include_drive_inertia: bool, drive_torque: str,
 ) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """Compliances (N, n) and actuator-space mass matrices (N, n, n) at configurations qs.
@@ -870,7 +1003,7 @@ def _vibration_setup(
     payload = _payload(payload)
     pc = _payload_com(payload_com)
     drives = _drives(joint_stiffness, n)
-    c_link = _links(links, n)
+    c_link = _link_compliance(n, _link_terms(arm, qs, links), qs.shape[0])
     if drive_torque == "static":
         tau, _ = _held_torques(arm, qs, payload, pc)
     else:
