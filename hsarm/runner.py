@@ -49,8 +49,8 @@ from hsarm_core.io import atomic_write_bytes, atomic_write_json, atomic_write_te
 from .arm_measures import (
     MEASURES_METADATA,
     decoupling_cost,
-    stiffness_block,
     six_vs_five_equal_mass,
+    stiffness_block,
     stiffness_breakdown,
     whole_arm_block,
 )
