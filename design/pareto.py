@@ -77,6 +77,7 @@ def pareto_front(
     seed: int = 0,
     n_starts: int = 4,
     hold: Mapping[str, float] | None = None,
+    x_end: float | None = None,
 ) -> pd.DataFrame:
     """Epsilon-constraint Pareto front of ``y`` against ``x`` (and ``z``).
 
@@ -95,6 +96,11 @@ def pareto_front(
         Other objectives held no worse than these values at every point (``<=`` for a
         minimised objective, ``>=`` for a maximised one), e.g. the study optimum's; see
         the module notes.
+    x_end : float, optional
+        Where the sweep of x ends (e.g. x at the study's optimum) instead of x at the
+        y-anchor; the y-anchor is then not solved (for a y whose optimum alone is
+        ill-posed, such as a worst-case decoupling with the mass free). Two-objective
+        fronts only.
 
     Returns
     -------
@@ -119,17 +125,20 @@ def pareto_front(
         objective_spec(n)
         if n in names:
             raise ModelError(f"pareto_front: hold: {n!r} is an axis of the front, not held")
+    if x_end is not None and (z_objective or not math.isfinite(float(x_end))):
+        raise ModelError(f"pareto_front: x_end needs a finite value and no z, got {x_end!r}")
     problem = problem.replace(epsilon={**problem.epsilon, **held})
     swept = [x_objective] + ([z_objective] if z_objective else [])
-    anchors = list(map_fn(solve_point, [_single(problem, n) for n in (*swept, y_objective)],
-                          [n_starts] * (len(swept) + 1), [seed] * (len(swept) + 1)))  # fmt: skip
-    for n, a in zip((*swept, y_objective), anchors, strict=True):
+    ends = swept if x_end is not None else [*swept, y_objective]
+    anchors = list(map_fn(solve_point, [_single(problem, n) for n in ends],
+                          [n_starts] * len(ends), [seed] * len(ends)))  # fmt: skip
+    for n, a in zip(ends, anchors, strict=True):
         if not a.success:
             raise InfeasibleDesign(f"pareto_front: the anchor 'optimise {n}' failed: {a.reason}")
-    y_anchor = anchors[-1]
     axes = []
-    for n, a in zip(swept, anchors[:-1], strict=True):
-        own, other = a.objectives[n], y_anchor.objectives[n]
+    for n, a in zip(swept, anchors[: len(swept)], strict=True):
+        own = a.objectives[n]
+        other = float(x_end) if x_end is not None else anchors[-1].objectives[n]
         axes.append(
             np.linspace(own, other, n_points) if not math.isclose(own, other) else np.array([own])
         )

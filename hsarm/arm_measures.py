@@ -11,7 +11,7 @@ rigid (a lumped link has no section), worst over the workspace at the largest pa
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -231,6 +231,8 @@ class DecouplingCost:
 
     data: dict[str, Any]
     problems: dict[str, DesignProblem]
+    objectives: dict[str, dict[str, float]] = field(default_factory=dict)
+    """Every objective of each of the three designs (not in summary.json's finding)."""
 
     def to_dict(self) -> dict[str, Any]:
         return dict(self.data)
@@ -267,12 +269,15 @@ def decoupling_cost(
         "none": problem.replace(constraints=keep, objectives=none_obj),
     }
     out: dict[str, Any] = {"mechanism": name}
+    objectives: dict[str, dict[str, float]] = {}
     rows = {"whole_arm": result}
     for key, pb in variants.items():
         rows[key] = solve_ipopt(pb, n_starts=n_starts, seed=seed, options=options)
     for key, r in rows.items():
         ev = problem.evaluate(dict(r.parameters)) if r.parameters else None
         o = ev["objectives"] if ev else {}
+        if r.success and ev:
+            objectives[key] = {k: float(v) for k, v in o.items()}
         out[key] = {
             "success": bool(r.success),
             "moving_mass_kg": o.get("moving_mass"),
@@ -280,7 +285,7 @@ def decoupling_cost(
             "whole_arm_decoupling_max": o.get("whole_arm_decoupling_max"),
             "decoupling_max": o.get("decoupling_max"),
         }
-    return DecouplingCost(out, dict(variants))
+    return DecouplingCost(out, dict(variants), objectives)
 
 
 @dataclass(frozen=True)
@@ -288,6 +293,7 @@ class EqualMassStiffness:
     """A finding: the six-bar against the five-bar at equal moving mass (``to_dict``)."""
 
     data: dict[str, Any]
+    problems: dict[str, DesignProblem] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         return dict(self.data)
@@ -371,4 +377,4 @@ def six_vs_five_equal_mass(setup: StudySetup, results: dict[str, Any]) -> EqualM
         / f["first_natural_frequency_hz"],
     }
     out["payload_kg"] = float(setup.spec.whole_arm.payload_range_kg[1])
-    return EqualMassStiffness(out)
+    return EqualMassStiffness(out, {"six_bar_equal_mass": six})

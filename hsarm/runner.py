@@ -270,19 +270,62 @@ def _held_objectives(
     }
 
 
-def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]:
+def _pareto_problem(run: _Run, ps: Any) -> DesignProblem:
+    """The problem of one front: the study's, at the front's payload, its decoupling bound
+    left out with ``decoupling_bound: none``."""
+    from design.objectives import Decoupling
+
+    mech = run.setup.mechanisms[ps.mechanism]
+    problem = build_problem(
+        run.spec, ps.mechanism, mech, run.setup.hardware, payload_kg=ps.payload_kg,
+        arm=run.setup.arm,
+    )  # fmt: skip
+    if ps.decoupling_bound == "none":
+        keep = tuple(c for c in problem.constraints if not isinstance(c, Decoupling))
+        problem = problem.replace(constraints=keep)
+    return problem
+
+
+def _pareto_references(
+    run: _Run, ps: Any, results: dict[str, DesignResult], findings: dict[str, Any]
+) -> dict[str, dict[str, float]]:
+    """A whole-arm study's front's reference designs (hsarm.arm_measures.decoupling_cost):
+    the study's design, the source's partial decoupling and no decoupling, at (x, y)."""
+    if run.spec.constraints.decoupling_view != "whole_arm":
+        return {}
+    r = results.get(ps.mechanism)
+    if r is None or not r.success:
+        return {}
+    cost = findings.get("whole_arm_decoupling_cost")
+    if cost is None or cost.data.get("mechanism") != ps.mechanism:
+        sv = run.spec.solver
+        cost = decoupling_cost(
+            run.setup, ps.mechanism, r, n_starts=sv.n_starts, seed=run.spec.seed,
+            options={"ipopt.max_iter": sv.max_iter},
+        )  # fmt: skip
+    axes = [a for a in (ps.x, ps.y, ps.z) if a]
+    return {
+        k: {a: o[a] for a in axes if a in o}
+        for k, o in cost.objectives.items()
+        if all(a in o for a in axes)
+    }
+
+
+def _pareto(
+    run: _Run, results: dict[str, DesignResult], findings: dict[str, Any] | None = None
+) -> list[dict[str, Any]]:
     out = []
     for i, ps in enumerate(run.spec.pareto):
-        mech = run.setup.mechanisms[ps.mechanism]
-        problem = build_problem(
-            run.spec, ps.mechanism, mech, run.setup.hardware, payload_kg=ps.payload_kg,
-            arm=run.setup.arm,
-        )  # fmt: skip
+        problem = _pareto_problem(run, ps)
         # held at the optimum of the same problem only (a front at another payload is a
         # different problem: nothing is held there)
         same = ps.payload_kg is None or ps.payload_kg == run.setup.problems[ps.mechanism].payload_kg
-        held = _held_objectives(
-            problem, results.get(ps.mechanism) if same else None, (ps.x, ps.y, ps.z)
+        held = (
+            _held_objectives(
+                problem, results.get(ps.mechanism) if same else None, (ps.x, ps.y, ps.z)
+            )
+            if ps.hold == "optimum"
+            else {}
         )
         total = ps.n_points ** (2 if ps.z else 1)
         entry: dict[str, Any] = {
@@ -292,7 +335,20 @@ def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]
             "z": ps.z,
             "payload_kg": problem.payload_kg,
             "held": held,
+            "decoupling_bound": ps.decoupling_bound,
         }
+        x_end = None
+        if ps.x_to == "optimum":
+            r = results.get(ps.mechanism)
+            if r is None or not r.success or ps.x not in r.objectives:
+                out.append({**entry, "table": None, "points": 0, "non_dominated": None,
+                            "error": f"x_to: optimum: {ps.mechanism} has no optimum"})  # fmt: skip
+                continue
+            x_end = float(r.objectives[ps.x])
+            entry["x_end"] = x_end
+        refs = _pareto_references(run, ps, results, findings or {})
+        if refs:
+            entry["references"] = refs
         with run.progress.task(f"pareto {ps.mechanism} {ps.x}/{ps.y}", total) as advance:
             try:
                 frame = pareto_front(
@@ -304,6 +360,7 @@ def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]
                     map_fn=run.mapper(f"pareto:{i}", advance),
                     seed=run.spec.seed,
                     hold=held,
+                    x_end=x_end,
                 )
             except HsarmError as exc:  # an infeasible anchor: the front does not exist
                 out.append(
@@ -314,6 +371,8 @@ def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]
         sense = "max" if OBJECTIVES[ps.y].sense == "max" else "min"
         bound = ">=" if OBJECTIVES[ps.x].sense == "max" else "<="
         kept = f"; held no worse than at the optimum: {', '.join(held)}" if held else ""
+        if ps.decoupling_bound == "none":
+            kept += "; the study's decoupling bound left out"
         run.write_table(
             name,
             frame,
@@ -939,7 +998,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
     with run.phase("findings"):
         findings = _findings(run, results)
     with run.phase("pareto"):
-        pareto = _pareto(run, results)
+        pareto = _pareto(run, results, findings)
     with run.phase("select"):
         selection, chosen = _select_and_export(run, results)
     with run.phase("validate"):

@@ -355,6 +355,17 @@ class ParetoSpec(_Model):
         description="the study's other objectives held no worse than at the mechanism's "
         "optimum ('optimum': the optimum lies on the front), or left free ('none')",
     )
+    decoupling_bound: Literal["study", "none"] = Field(
+        default="study",
+        description="the study's decoupling bound kept in the front's problem ('study'), or "
+        "left out ('none': the front runs from no decoupling to the best the mechanism reaches)",
+    )
+    x_to: Literal["anchor", "optimum"] = Field(
+        default="anchor",
+        description="where the sweep of x ends: at the design that optimises y alone "
+        "('anchor'), or at the mechanism's optimum ('optimum': for a y whose optimum alone is "
+        "ill-posed, such as the worst decoupling with the mass free)",
+    )
 
 
 class SelectionSpec(_Model):

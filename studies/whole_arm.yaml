@@ -150,8 +150,13 @@ whole_arm:
   payload_range_kg: [0.0, 1.0]
   n_payloads: 3
 
+# The front of the worst whole-arm decoupling against the moving mass, from the lightest
+# five-bar (no decoupling) to the mass of the study's five-bar: the other objectives free,
+# the decoupling bound left out (the report marks the study's design, the source's partial
+# decoupling and no decoupling).
 pareto:
-  - {mechanism: five_bar, x: moving_mass, y: whole_arm_decoupling_max, n_points: 5}
+  - {mechanism: five_bar, x: moving_mass, y: whole_arm_decoupling_max, n_points: 6,
+     hold: none, decoupling_bound: none, x_to: optimum}
 
 solver: {n_starts: 8, max_iter: 300}
 selection: {rule: source}
