@@ -1,6 +1,9 @@
 """The whole-arm section: the designed arm with its wrist, payload and rotors, beside the
 source's view of the drive links alone, and its stiffness (summary.json
-``mechanisms.<name>.whole_arm`` and ``.stiffness``, docs/output.md).
+``mechanisms.<name>.whole_arm`` and ``.stiffness``, docs/output.md): the tip deflection by
+source (``tables/stiffness_breakdown.csv``), the six-bar against the five-bar at equal
+mass (``findings.six_bar_vs_five_bar_equal_mass``) and the front of the worst whole-arm
+decoupling against the moving mass with its reference designs (``pareto[].references``).
 """
 
 from __future__ import annotations
@@ -8,9 +11,11 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from . import figures_whole_arm as FW
 from .data import OutputFolder
-from .doc import Doc
+from .doc import Doc, html
 from .sections_design import mechanism_order
+from .units import fmt
 
 __all__ = ["whole_arm_section"]
 
@@ -29,12 +34,14 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
             continue
         src = (e.get("objectives") or {}).get("decoupling_max")
         st = e.get("stiffness") or {}
+        fc = ((e.get("constraints") or {}).get("natural_frequency") or {}).get("value")
         for i, p in enumerate(wa.get("payload_kg") or []):
             rows.append([
                 m if i == 0 else "", p, src if i == 0 else None, wa["decoupling_max"][i],
                 wa["invariance"][i], wa["isotropy_min"][i],
                 st.get("tip_deflection_mm") if i == 0 else None,
                 st.get("first_natural_frequency_hz") if i == 0 else None,
+                fc if i == 0 else None,
             ])  # fmt: skip
     if not rows:
         sec.note("summary.json has no whole-arm measures (mechanisms.<name>.whole_arm).")
@@ -50,16 +57,25 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
                 ("whole arm: min isotropy", "-"),
                 ("tip deflection", "mm"),
                 ("first natural frequency", "Hz"),
+                ("constraint's frequency (joints 2-3, links rigid)", "Hz"),
             ],
             rows,
             "The optimum of each mechanism in the source's view (the drive links alone, "
             "(2.5.1)-(2.5.3), docs/source.md §3; summary.json mechanisms.<name>.objectives) "
             "and on the whole arm (wrist bodies, tool, payload, reflected rotor inertia; "
             "worst over the workspace and the wrist samples; mechanisms.<name>.whole_arm). "
-            "Stiffness at the largest payload, harmonic drives by their three-slope curves, "
-            "links rigid (mechanisms.<name>.stiffness).",
+            "Stiffness at the largest payload, worst over the workspace "
+            "(mechanisms.<name>.stiffness, hsarm_core.stiffness): harmonic drives by their "
+            "three-slope curves (tangent stiffness at the static torque), links given as members "
+            "as Euler-Bernoulli beams and coupler paths (levers' bending, coupler stretch), "
+            "links given lumped rigid; all six joints. The constraint's frequency is the "
+            "optimiser's model (mechanisms.<name>.constraints.natural_frequency): joints 2-3 "
+            "alone, drives at their softest slope K1, links rigid; the two differ by what the "
+            "constraint leaves out.",
         )
     )
+    _breakdown(doc, sec, out)
+    _equal_mass(doc, sec, s)
     cost = (s.get("findings") or {}).get("whole_arm_decoupling_cost")
     if isinstance(cost, Mapping):
         labels = {"whole_arm": "whole-arm decoupling", "source": "source's view decoupled",
@@ -85,3 +101,156 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
                 "ways (summary.json findings.whole_arm_decoupling_cost).",
             )
         )
+    _fronts(doc, sec, out)
+
+
+def _breakdown(doc: Doc, sec: Any, out: OutputFolder) -> None:
+    """The tip deflection split by source: a stacked-bar figure and its numbers."""
+    name = "stiffness_breakdown.csv"
+    if not out.has_table(name):
+        sec.note("The run wrote no tables/stiffness_breakdown.csv (no tip deflection by source).")
+        return
+    df = out.table(name, ("mechanism", "source", "kind", "actuator", "magnitude_mm",
+                          "along_total_mm", "theta2_deg", "theta3_deg", "payload_kg"))  # fmt: skip
+    rigid = "; ".join(
+        f"{m}: {r}" for m, r in df.groupby("mechanism", sort=False)["rigid"].first().items()
+        if "rigid" in str(r)
+    ) if "rigid" in df else ""  # fmt: skip
+    sec.add(
+        doc.figure(
+            FW.deflection_breakdown_figure(df),
+            html(
+                "Where the static tip deflection of each optimum comes from, at its worst "
+                "workspace configuration under gravity and the {p} kg payload "
+                "(tables/{t}, hsarm.arm_measures.stiffness_breakdown over "
+                "hsarm_core.stiffness.static_deflections): each harmonic drive's torsion (its "
+                "three-slope curve at the torque it holds), each link's bending "
+                "(Euler-Bernoulli, the rotational spring 3EI/L at the actuator that carries it) "
+                "and each parallel drive's coupler paths (the crank's and the forearm's levers "
+                "bending, the coupler stretching; the six-bar's two paths in parallel). A bar's "
+                "parts are each source's tool displacement projected on the total's direction, "
+                "so they add up to the total (the tick). Left out: out-of-plane bending, torsion "
+                "of the members, shear, pin bearings and housings. {rigid}",
+                p=fmt(float(df["payload_kg"].iloc[0])),
+                t=name,
+                rigid=f"Rigid: {rigid}." if rigid else "Every link of every design is compliant.",
+            ),
+            alt="tip deflection by source",
+        )
+    )
+    parts = df[df["kind"] != "total"]
+    mechs = list(dict.fromkeys(df["mechanism"]))
+    keys = list(dict.fromkeys(zip(parts["kind"], parts["actuator"], strict=True)))
+    rows = []
+    for kind, act in keys:
+        sel = parts[(parts["kind"] == kind) & (parts["actuator"] == act)]
+        vals = {m: sel[sel["mechanism"] == m]["along_total_mm"].sum() for m in mechs}
+        if all(abs(v) < 1e-9 for v in vals.values()):
+            continue
+        names = "; ".join(dict.fromkeys(str(x) for x in sel["source"]))
+        rows.append([FW.source_label(str(kind), int(act)), names, *[vals[m] for m in mechs]])
+    tot = df[df["kind"] == "total"].set_index("mechanism")
+    rows.append(["total |dx|", "", *[tot["magnitude_mm"].get(m) for m in mechs]])
+    rows.append(["worst θ2 / θ3 (DH)", "deg",
+                 *[f"{fmt(tot['theta2_deg'].get(m))} / {fmt(tot['theta3_deg'].get(m))}"
+                   for m in mechs]])  # fmt: skip
+    sec.add(
+        doc.table(
+            [("source", None), ("members", None), *[(m, "mm") for m in mechs]],
+            rows,
+            html(
+                "The parts of the figure above (tables/{t}, column along_total_mm; sources with "
+                "no part in any mechanism left out).",
+                t=name,
+            ),
+            compact=True,
+        )
+    )
+
+
+def _equal_mass(doc: Doc, sec: Any, s: Mapping[str, Any]) -> None:
+    """The six-bar against the five-bar at equal moving mass: a table and a sentence."""
+    f = (s.get("findings") or {}).get("six_bar_vs_five_bar_equal_mass")
+    if not isinstance(f, Mapping):
+        return
+    if "skipped" in f:
+        sec.note(html("Six-bar against five-bar at equal mass: not computed ({}).", f["skipped"]))
+        return
+    five, six, r = f["five_bar"], f["six_bar"], f["ratio_six_to_five"]
+    sec.h3("Is the six-bar stiffer than the five-bar at equal mass?")
+    sec.p(
+        html(
+            "The source says the six-bar is stiffer (docs/source.md §3(e)). At equal moving mass "
+            "({m} kg) the six-bar's worst tip deflection is {d}× the five-bar's and its first "
+            "natural frequency {w}× (summary.json findings.six_bar_vs_five_bar_equal_mass). "
+            "How: {how}",
+            m=fmt(five["moving_mass_kg"]), d=fmt(r["tip_deflection"], 3),
+            w=fmt(r["first_natural_frequency"], 3), how=f.get("description", ""),
+        )
+    )  # fmt: skip
+    rows = [
+        [label, e["moving_mass_kg"], e["coupler_outer_diameter_mm"], e["coupler_wall_mm"],
+         e["tip_deflection_mm"], e["coupler_paths_mm"], e["first_natural_frequency_hz"]]
+        for label, e in (("five-bar (the study's optimum)", five),
+                         ("six-bar at equal mass", six))
+    ]  # fmt: skip
+    sec.add(
+        doc.table(
+            [
+                ("design", None),
+                ("moving mass", "kg"),
+                ("coupler outer diameter", "mm"),
+                ("coupler wall (each)", "mm"),
+                ("tip deflection", "mm"),
+                ("of which coupler paths", "mm"),
+                ("first natural frequency", "Hz"),
+            ],
+            rows,
+            html(
+                "The five-bar and the six-bar at equal moving mass, payload {p} kg "
+                "(summary.json findings.six_bar_vs_five_bar_equal_mass).",
+                p=fmt(f.get("payload_kg")),
+            ),
+        )
+    )
+
+
+_REF_LABELS = {
+    "whole_arm": "the study's design (whole-arm decoupling)",
+    "source": "source's view decoupled",
+    "none": "no decoupling",
+}
+
+
+def _fronts(doc: Doc, sec: Any, out: OutputFolder) -> None:
+    """Each front with reference designs: the front, the study's design and the references."""
+    for p in out.summary.get("pareto") or []:
+        refs = p.get("references")
+        if not isinstance(refs, Mapping) or not p.get("table"):
+            continue
+        x, y, m = str(p["x"]), str(p["y"]), str(p["mechanism"])
+        df = out.table(str(p["table"]), (x, y))
+        xi, yi = out.metadata.objective(x), out.metadata.objective(y)
+        fig = FW.decoupling_front_figure(
+            df, x, y, refs, _REF_LABELS, xlabel=f"{x} [{xi.unit}]", ylabel=f"{y} [{yi.unit}]"
+        )
+        held = p.get("held") or {}
+        sec.add(
+            doc.figure(
+                fig,
+                html(
+                    "What whole-arm decoupling costs in moving mass: the {m}'s front of {y} "
+                    "({yl}) against {x} ({xl}), each point the best {y} at a bound on {x} "
+                    "(epsilon-constraint, tables/{t}; {held}; the study's decoupling bound "
+                    "{bound}), with the study's design, the same problem decoupled in the "
+                    "source's view (the drive links alone, (2.5.1)-(2.5.3)) and with no "
+                    "decoupling (summary.json pareto[].references, the designs of "
+                    "hsarm.arm_measures.decoupling_cost).",
+                    m=m, x=x, y=y, xl=xi.label, yl=yi.label, t=p["table"],
+                    held="the other objectives free" if not held
+                    else "the other objectives held at the optimum's values",
+                    bound="left out" if p.get("decoupling_bound") == "none" else "kept",
+                ),
+                alt=f"decoupling front of {m}",
+            )
+        )  # fmt: skip
