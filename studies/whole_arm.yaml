@@ -155,8 +155,7 @@ whole_arm:
 # the decoupling bound left out (the report marks the study's design, the source's partial
 # decoupling and no decoupling).
 pareto:
-  - {mechanism: five_bar, x: moving_mass, y: whole_arm_decoupling_max, n_points: 6,
-     hold: none, decoupling_bound: none, x_to: optimum}
+  - {mechanism: five_bar, x: moving_mass, y: whole_arm_decoupling_max, n_points: 6, hold: none, decoupling_bound: none, x_to: optimum}
 
 solver: {n_starts: 8, max_iter: 300}
 selection: {rule: source}

@@ -1,5 +1,6 @@
-"""studies/whole_arm.yaml, shrunk (five-bar only, 5 x 5 workspace, 2 starts): it runs, its
-designs meet the whole-arm bounds, and it reports what whole-arm decoupling costs."""
+"""studies/whole_arm.yaml, shrunk (five-bar only, 5 x 5 workspace, 2 starts, a 3-point
+front): it runs, its designs meet the whole-arm bounds, it reports what whole-arm
+decoupling costs, the tip deflection by source and the front with its reference designs."""
 
 import json
 import re
@@ -20,11 +21,11 @@ def small_whole_arm(tmp_path_factory):
     start, end = text.index("  six_bar:\n"), text.index("\nworkspace:")
     text = text[:start] + text[end:]
     text = text.replace("n: 13}", "n: 5}").replace("n_starts: 8", "n_starts: 2")
-    text = re.sub(r"pareto:\n(  - .*\n)+", "", text)
+    text = re.sub(r"n_points: \d+", "n_points: 3", text)
     d = tmp_path_factory.mktemp("whole_arm")
     (d / "whole_arm.yaml").write_text(text)
     run_study(d / "whole_arm.yaml", out_dir=d / "run", quiet=True, report=False)
-    return json.loads((d / "run" / "summary.json").read_text())
+    return {**json.loads((d / "run" / "summary.json").read_text()), "_run_dir": str(d / "run")}
 
 
 def test_whole_arm_study_meets_its_bounds_and_reports_the_cost(small_whole_arm):
@@ -44,3 +45,33 @@ def test_whole_arm_study_meets_its_bounds_and_reports_the_cost(small_whole_arm):
     # decoupling the whole arm costs mass; the source's view leaves the whole arm coupled
     assert wa["moving_mass_kg"] > src["moving_mass_kg"] >= none["moving_mass_kg"] - 1e-6
     assert src["whole_arm_decoupling_max"] > 0.1 and src["decoupling_max"] <= 0.1 + 1e-6
+
+
+def test_whole_arm_front_runs_from_no_decoupling_to_the_design(small_whole_arm):
+    s = small_whole_arm
+    (p,) = s["pareto"]
+    five = s["mechanisms"]["five_bar"]["objectives"]
+    assert p["held"] == {} and p["decoupling_bound"] == "none"
+    assert p["x_end"] == pytest.approx(five["moving_mass"], rel=1e-12)
+    refs = p["references"]
+    cost = s["findings"]["whole_arm_decoupling_cost"]
+    for k in ("whole_arm", "source", "none"):
+        assert refs[k]["moving_mass"] == pytest.approx(cost[k]["moving_mass_kg"], rel=1e-12)
+    # without the bound, the lightest point is no decoupled design: above the study's bound
+    assert p["points"] == 3 and p["non_dominated"] >= 2
+
+
+def test_stiffness_breakdown_table_adds_up(small_whole_arm, tmp_path_factory):
+    import pandas as pd
+
+    run = Path(small_whole_arm["_run_dir"])
+    df = pd.read_csv(run / "tables" / "stiffness_breakdown.csv")
+    total = df[df["kind"] == "total"]["magnitude_mm"].iloc[0]
+    parts = df[df["kind"] != "total"]
+    assert parts["along_total_mm"].sum() == pytest.approx(total, rel=1e-9)
+    assert total == pytest.approx(
+        small_whole_arm["mechanisms"]["five_bar"]["stiffness"]["tip_deflection_mm"], rel=1e-9
+    )
+    kinds = set(parts["kind"])
+    assert {"drive torsion", "link bending", "coupler path"} <= kinds
+    assert set(parts[parts["kind"] == "link bending"]["source"]) == {"link_2", "link_5"}
