@@ -294,6 +294,8 @@ class EqualMassStiffness:
 
     data: dict[str, Any]
     problems: dict[str, DesignProblem] = field(default_factory=dict)
+    parameters: dict[str, dict[str, float]] = field(default_factory=dict)
+    """The parameters the designs were evaluated at (``five_bar``, ``six_bar``)."""
 
     def to_dict(self) -> dict[str, Any]:
         return dict(self.data)
@@ -377,4 +379,4 @@ def six_vs_five_equal_mass(setup: StudySetup, results: dict[str, Any]) -> EqualM
         / f["first_natural_frequency_hz"],
     }
     out["payload_kg"] = float(setup.spec.whole_arm.payload_range_kg[1])
-    return EqualMassStiffness(out, {"six_bar_equal_mass": six})
+    return EqualMassStiffness(out, {"six_bar_equal_mass": six}, {"five_bar": p5, "six_bar": p6})

@@ -475,3 +475,114 @@ def test_tool_deflection_numpy_casadi_and_derivatives():
     assert float(g(0.05)) == pytest.approx(
         tool_deflection(arm, q0, compliance(0.05), payload=1.0)[2]
     )
+
+
+# --- batched over configurations, against a per-point computation -------------------------------
+
+
+def _per_point_deflection(arm, q, drives, payload, pc):
+    """The static deflection of one configuration written out independently of the batch:
+    single-configuration gravity torques, Jacobian and forward kinematics."""
+    P = arm.actuator_matrix
+    tau = np.asarray(hc.gravity_torques(arm, q, coordinates="actuator"), float)
+    J = np.asarray(hc.jacobian(arm, q), float)
+    R = np.asarray(hc.forward_kinematics(arm, q), float)[:3, :3]
+    r = R @ pc
+    # the point's velocity column j: v_j + w_j x r (= J_v - [r]x J_w)
+    v = J[:3] + np.array([np.cross(J[3:, j], r) for j in range(J.shape[1])]).T
+    Jp = np.vstack([v, J[3:]]) @ P
+    tau = tau - Jp[:3].T @ (payload * np.asarray(arm.gravity))
+    dphi = -np.array([float(np.asarray(d(t))) for d, t in zip(drives, tau, strict=True)])
+    return Jp[:3] @ dphi
+
+
+def test_batched_deflection_and_frequency_equal_the_per_point_loop():
+    from hsarm_core.stiffness import static_deflections
+
+    arm = hc.load_arm("thesis")
+    cat = hc.hardware.load_catalog()
+    hd25, hd14 = cat.harmonic_drive("hd_csf_25_100"), cat.harmonic_drive("hd_csf_14_100")
+    drives = [hd25.deflection] * 3 + [hd14.deflection] * 3
+    pc = np.array([0.0, 0.01, 0.05])
+    qs = np.random.default_rng(7).uniform(arm.lower, arm.upper, size=(40, 6))
+    sd = static_deflections(arm, qs, drives, payload=1.0, payload_com=pc)
+    for k, q in enumerate(qs):
+        ref = _per_point_deflection(arm, q, drives, 1.0, pc)
+        assert np.max(np.abs(sd.tool_displacement[k] - ref)) <= 1e-12 * max(1.0, np.abs(ref).max())
+    worst = first_natural_frequency(arm, qs, drives, payload=1.0, payload_com=pc)
+    # per point through scipy.linalg.eigh (the single-configuration path)
+    each = np.array(
+        [natural_frequencies(arm, q, drives, payload=1.0, payload_com=pc).first for q in qs]
+    )
+    assert np.max(np.abs(worst.frequencies - each) / each) < 1e-12
+    assert sd.magnitudes.max() == pytest.approx(
+        max(static_deflection(arm, q, drives, payload=1.0, payload_com=pc).magnitude for q in qs),
+        rel=1e-12,
+    )
+
+
+def test_breakdown_parts_add_up_to_the_total():
+    from hsarm_core.stiffness import static_deflections
+
+    arm = hc.load_arm("thesis")
+    up = Member(0.30, RoundTube(0.04, 0.002), AL, name="upper")
+    fore = Member(0.376, RoundTube(0.03, 0.002), AL, name="fore")
+    qs = np.random.default_rng(2).uniform(arm.lower, arm.upper, size=(9, 6))
+    links = [LinkBeam(up, 1), LinkBeam(fore, 2)]
+    sd = static_deflections(arm, qs, [3e4] * 6, links=links, payload=0.7)
+    assert sd.link_names == ("upper", "fore")
+    np.testing.assert_allclose(
+        sd.per_drive.sum(axis=1) + sd.per_link.sum(axis=1), sd.tool_displacement, atol=1e-15
+    )
+    # a link's part is its actuator's Jacobian column times its own rotation -c tau
+    k = sd.worst
+    one = sd.at(k)
+    assert one.from_links == pytest.approx(sd.per_link[k].sum(axis=0), abs=1e-15)
+    c_fore = fore.length / (3.0 * fore.bending_stiffness("z"))
+    assert sd.link_deflection[:, 2] == pytest.approx(-c_fore * sd.torque[:, 2], rel=1e-12)
+
+
+def test_coupler_path_compliance_by_hand_and_paths_in_parallel():
+    from hsarm_core.stiffness import CouplerPath, static_deflections
+
+    crank = Member(0.22, RoundTube(0.02, 0.0015), AL, name="crank")
+    coupler = Member(0.30, RoundTube(0.015, 0.001), AL, name="coupler")
+    fore = Member(0.376, RoundTube(0.03, 0.0015), AL, name="fore")
+    r = 0.22
+    path = CouplerPath(crank, coupler, fore, r, 2, 1, name="p")
+    gamma = np.radians([90.0, 40.0])
+    hand = (
+        r / (3 * crank.bending_stiffness("z"))
+        + r / (3 * fore.bending_stiffness("z"))
+        + 1.0 / (coupler.axial_stiffness * (r * np.sin(gamma)) ** 2)
+    )
+    assert path.compliance(gamma) == pytest.approx(hand, rel=1e-14)
+    # two equal paths in parallel: half the compliance, applied on actuator 2 of the arm
+    arm = hc.load_arm("thesis")
+    qs = np.random.default_rng(4).uniform(arm.lower, arm.upper, size=(5, 6))
+    phi = hc.joint_to_actuator(arm, qs)
+    one = static_deflections(arm, qs, [3e4] * 6, links=[path], payload=1.0)
+    two = static_deflections(arm, qs, [3e4] * 6, links=[path, path], payload=1.0)
+    c = path.compliance(phi[:, 2] - phi[:, 1])
+    assert one.link_deflection[:, 2] == pytest.approx(-c * one.torque[:, 2], rel=1e-12)
+    assert two.link_deflection[:, 2] == pytest.approx(-0.5 * c * two.torque[:, 2], rel=1e-12)
+    assert two.link_names == ("p || p",)
+    # stiffer in parallel: a higher first frequency
+    f1 = first_natural_frequency(arm, qs, [3e4] * 6, links=[path]).frequency
+    f2 = first_natural_frequency(arm, qs, [3e4] * 6, links=[path, path]).frequency
+    assert f2 > f1
+
+
+def test_coupler_path_bad_input():
+    from hsarm_core.stiffness import CouplerPath
+
+    m = Member(0.2, RoundTube(0.02, 0.001), AL, name="m")
+    with pytest.raises(ModelError, match=r"links\.p\.parallel_to: must differ"):
+        CouplerPath(m, m, m, 0.2, 2, 2, name="p")
+    with pytest.raises(ModelError, match=r"links\.p\.lever: must be > 0 m"):
+        CouplerPath(m, m, m, 0.0, 2, 1, name="p")
+    with pytest.raises(ModelError, match=r"links\.p: a CouplerPath depends on the configuration"):
+        actuator_compliances(1e4, 6, links=[CouplerPath(m, m, m, 0.2, 2, 1, name="p")])
+    arm = hc.load_arm("thesis")
+    with pytest.raises(ModelError, match=r"links\.p\.parallel_to: must be < 6"):
+        static_deflection(arm, np.zeros(6), 1e4, links=[CouplerPath(m, m, m, 0.2, 2, 7, name="p")])
