@@ -17,8 +17,11 @@ Last, the whole-arm case (``--whole-arm`` runs only it): the thesis study's five
 (169-point workspace, 8 starts) optimised on the whole arm (design.whole_arm: wrist,
 tool, 3 payloads 0-1 kg, rotors; whole-arm motor-side inertia and moving mass, whole-arm
 decoupling <= 0.25) against today's lumped optimisation of the same problem (the drive
-links alone, exact decoupling); both cold (NLP built, SOCP seed included). Target: the
-whole-arm optimisation under 2 s.
+links alone, exact decoupling); both cold (NLP built, SOCP seed included). Then the
+optimisations of ``studies/whole_arm.yaml`` itself, each mechanism (tube members with
+mounted parts, a counterweight, whole-arm decoupling <= 0.1, first natural frequency >=
+25 Hz; 169 points, 3 payloads, 8 starts, cold) against the thesis study's lumped
+optimisation of the same mechanism. Target: a whole-arm optimisation under 2 s.
 """
 
 from __future__ import annotations
@@ -197,6 +200,26 @@ def whole_arm_case() -> None:
               f"whole-arm decoupling {whole.evaluate(dict(r.parameters))['objectives']['whole_arm_decoupling_max']:.3f}")  # fmt: skip
     print(f"ratio whole-arm / lumped: {times['whole-arm'] / times['lumped']:.2f} "
           f"(target: whole-arm < 2 s: {'met' if times['whole-arm'] < 2.0 else 'NOT met'})")  # fmt: skip
+    print()
+    study = prepare_study(_HERE.parent / "studies" / "whole_arm.yaml")
+    print("studies/whole_arm.yaml (members, counterweight, frequency bound) against the thesis "
+          "study's lumped problem of the same mechanism, 8 starts, cold, median of 3:")  # fmt: skip
+    for name, pb in study.problems.items():
+        t = {}
+        for label, problem in (("lumped", setup.problems[name]), ("whole-arm", pb)):
+            runs = []
+            for _ in range(3):
+                ip._NLP_CACHE.clear()
+                t0 = time.perf_counter()
+                r = solve_ipopt(problem, n_starts=8, seed=study.spec.seed)
+                runs.append(time.perf_counter() - t0)
+            t[label] = (statistics.median(runs), r.success)
+        (tw, okw), (tl, okl) = t["whole-arm"], t["lumped"]
+        n_pay = len(pb.whole_arm.payloads_kg) if pb.whole_arm else 1
+        print(f"{name:>9}: whole-arm {tw * 1e3:5.0f} ms ({pb.workspace.n_points} points x {n_pay} "
+              f"payloads, {len(pb.variables)} variables, success {okw}), lumped {tl * 1e3:4.0f} ms "
+              f"(success {okl}), ratio {tw / tl:5.1f}; target < 2 s: "
+              f"{'met' if tw < 2.0 else 'NOT met'}")  # fmt: skip
 
 
 def main() -> None:
