@@ -5,8 +5,12 @@ with its wrist, tool, payload and rotors (:mod:`design.whole_arm`), per payload 
 of the study's ``whole_arm.payload_range_kg``. ``mechanisms.<name>.stiffness``: the
 designed arm's static tip deflection and first natural frequency
 (:mod:`hsarm_core.stiffness`), the harmonic drives by their three-slope curves
-(``HarmonicDrive.deflection``; tangent stiffness at the static torque), the links
-rigid (a lumped link has no section), worst over the workspace at the largest payload.
+(``HarmonicDrive.deflection``; tangent stiffness at the static torque), the member
+links compliant (:func:`member_links`; a lumped link has no section and is rigid),
+worst over the workspace at the largest payload; ``tables/stiffness_breakdown.csv``
+splits its tip deflection by source (:func:`stiffness_breakdown`). The findings of a
+whole-arm study: what whole-arm decoupling costs (:func:`decoupling_cost`) and the
+six-bar against the five-bar at equal moving mass (:func:`six_vs_five_equal_mass`).
 """
 
 from __future__ import annotations

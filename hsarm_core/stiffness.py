@@ -9,7 +9,8 @@ Three layers, each using the one below:
    :func:`member_tip_deflection` for a :class:`~hsarm_core.members.Member` under its own
    weight, its mounted parts and a tip load.
 2. **Static tip deflection** of an :class:`~hsarm_core.Arm` at one configuration under
-   gravity and a payload (:func:`static_deflection`).
+   gravity and a payload (:func:`static_deflection`), or at every configuration of a
+   sample at once with each drive's and each link's part (:func:`static_deflections`).
 3. **Natural frequencies**: the generalised eigenproblem ``K v = w^2 M v``
    (:func:`natural_frequencies`), and the worst (lowest) first frequency over a sample
    of configurations (:func:`first_natural_frequency`); for an optimiser, the smooth
@@ -36,6 +37,14 @@ The model of layers 2 and 3 (stated once, here)
   compliance are neglected. The root moment of a link is taken as the torque its
   actuator holds: exact for a serial chain, an approximation for a parallel drive
   (the crank-coupler path carries part of the moment).
+* A parallel drive's coupler path (:class:`CouplerPath`: crank lever, pinned coupler,
+  lever on the driven link) is a compliance of its actuator that depends on the
+  transmission angle; the paths of one actuator are in parallel, the group in series with
+  the drive and the link beams.
+* Batches: every function of a sample of N configurations evaluates the gravity torques,
+  the Jacobians and the mass matrices in one call each on the (N, n) array (the
+  dynamics and kinematics of :mod:`hsarm_core` take NumPy (N,) columns); the
+  single-configuration functions are the same code with N = 1.
 * Static deflection (small, linear in the tool map): actuator torques ``tau`` from
   :func:`hsarm_core.gravity_torques` in actuator coordinates plus the payload's weight
   through the tool Jacobian (``tau_p = -P^T J_p^T m_p g``), then
