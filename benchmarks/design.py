@@ -207,19 +207,22 @@ def whole_arm_case() -> None:
     for name, pb in study.problems.items():
         t = {}
         for label, problem in (("lumped", setup.problems[name]), ("whole-arm", pb)):
-            runs = []
+            runs, cpus = [], []
             for _ in range(3):
                 ip._NLP_CACHE.clear()
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.process_time()
                 r = solve_ipopt(problem, n_starts=8, seed=study.spec.seed)
                 runs.append(time.perf_counter() - t0)
-            t[label] = (statistics.median(runs), r.success)
-        (tw, okw), (tl, okl) = t["whole-arm"], t["lumped"]
+                cpus.append(time.process_time() - c0)
+            t[label] = (statistics.median(runs), statistics.median(cpus), r.success)
+        (tw, cw, okw), (tl, cl, okl) = t["whole-arm"], t["lumped"]
         n_pay = len(pb.whole_arm.payloads_kg) if pb.whole_arm else 1
-        print(f"{name:>9}: whole-arm {tw * 1e3:5.0f} ms ({pb.workspace.n_points} points x {n_pay} "
-              f"payloads, {len(pb.variables)} variables, success {okw}), lumped {tl * 1e3:4.0f} ms "
-              f"(success {okl}), ratio {tw / tl:5.1f}; target < 2 s: "
-              f"{'met' if tw < 2.0 else 'NOT met'}")  # fmt: skip
+        print(f"{name:>9}: whole-arm {tw * 1e3:5.0f} ms wall, {cw * 1e3:5.0f} ms CPU "
+              f"({pb.workspace.n_points} points x {n_pay} payloads, {len(pb.variables)} "
+              f"variables, success {okw}); lumped {tl * 1e3:4.0f} ms wall, {cl * 1e3:4.0f} ms CPU "
+              f"(success {okl}); ratio {tw / tl:5.1f} wall, {cw / cl:5.1f} CPU; target < 2 s: "
+              f"{'met' if tw < 2.0 else 'NOT met'} (wall), {'met' if cw < 2.0 else 'NOT met'} "
+              "(CPU: the wall time of an idle core)")  # fmt: skip
 
 
 def main() -> None:
