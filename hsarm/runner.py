@@ -46,7 +46,14 @@ from design.tables import design_drawing_table, workspace_table
 from hsarm_core.errors import HsarmError, StudyConfigError
 from hsarm_core.io import atomic_write_bytes, atomic_write_json, atomic_write_text
 
-from .arm_measures import MEASURES_METADATA, decoupling_cost, stiffness_block, whole_arm_block
+from .arm_measures import (
+    MEASURES_METADATA,
+    decoupling_cost,
+    six_vs_five_equal_mass,
+    stiffness_block,
+    stiffness_breakdown,
+    whole_arm_block,
+)
 from .executor import Executor, make_executor
 from .recorder import Recorder, RecordingMap, interrupt_guard, task_key, to_jsonable
 from .resolve import StudySetup, build_problem, prepare_study
@@ -218,7 +225,9 @@ def _whole_arm_cost(run: _Run, results: dict[str, DesignResult]) -> dict[str, An
 def _findings(run: _Run, results: dict[str, DesignResult]) -> dict[str, Any]:
     problems = run.setup.problems
     if run.spec.constraints.decoupling_view == "whole_arm":
-        return _whole_arm_cost(run, results)
+        out = _whole_arm_cost(run, results)
+        equal = six_vs_five_equal_mass(run.setup, results)
+        return out if equal is None else {**out, "six_bar_vs_five_bar_equal_mass": equal}
     if not {"two_link", "five_bar"} <= set(problems) or not results["five_bar"].success:
         return {}
     two = problems["two_link"]
@@ -261,19 +270,62 @@ def _held_objectives(
     }
 
 
-def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]:
+def _pareto_problem(run: _Run, ps: Any) -> DesignProblem:
+    """The problem of one front: the study's, at the front's payload, its decoupling bound
+    left out with ``decoupling_bound: none``."""
+    from design.objectives import Decoupling
+
+    mech = run.setup.mechanisms[ps.mechanism]
+    problem = build_problem(
+        run.spec, ps.mechanism, mech, run.setup.hardware, payload_kg=ps.payload_kg,
+        arm=run.setup.arm,
+    )  # fmt: skip
+    if ps.decoupling_bound == "none":
+        keep = tuple(c for c in problem.constraints if not isinstance(c, Decoupling))
+        problem = problem.replace(constraints=keep)
+    return problem
+
+
+def _pareto_references(
+    run: _Run, ps: Any, results: dict[str, DesignResult], findings: dict[str, Any]
+) -> dict[str, dict[str, float]]:
+    """A whole-arm study's front's reference designs (hsarm.arm_measures.decoupling_cost):
+    the study's design, the source's partial decoupling and no decoupling, at (x, y)."""
+    if run.spec.constraints.decoupling_view != "whole_arm":
+        return {}
+    r = results.get(ps.mechanism)
+    if r is None or not r.success:
+        return {}
+    cost = findings.get("whole_arm_decoupling_cost")
+    if cost is None or cost.data.get("mechanism") != ps.mechanism:
+        sv = run.spec.solver
+        cost = decoupling_cost(
+            run.setup, ps.mechanism, r, n_starts=sv.n_starts, seed=run.spec.seed,
+            options={"ipopt.max_iter": sv.max_iter},
+        )  # fmt: skip
+    axes = [a for a in (ps.x, ps.y, ps.z) if a]
+    return {
+        k: {a: o[a] for a in axes if a in o}
+        for k, o in cost.objectives.items()
+        if all(a in o for a in axes)
+    }
+
+
+def _pareto(
+    run: _Run, results: dict[str, DesignResult], findings: dict[str, Any] | None = None
+) -> list[dict[str, Any]]:
     out = []
     for i, ps in enumerate(run.spec.pareto):
-        mech = run.setup.mechanisms[ps.mechanism]
-        problem = build_problem(
-            run.spec, ps.mechanism, mech, run.setup.hardware, payload_kg=ps.payload_kg,
-            arm=run.setup.arm,
-        )  # fmt: skip
+        problem = _pareto_problem(run, ps)
         # held at the optimum of the same problem only (a front at another payload is a
         # different problem: nothing is held there)
         same = ps.payload_kg is None or ps.payload_kg == run.setup.problems[ps.mechanism].payload_kg
-        held = _held_objectives(
-            problem, results.get(ps.mechanism) if same else None, (ps.x, ps.y, ps.z)
+        held = (
+            _held_objectives(
+                problem, results.get(ps.mechanism) if same else None, (ps.x, ps.y, ps.z)
+            )
+            if ps.hold == "optimum"
+            else {}
         )
         total = ps.n_points ** (2 if ps.z else 1)
         entry: dict[str, Any] = {
@@ -283,7 +335,20 @@ def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]
             "z": ps.z,
             "payload_kg": problem.payload_kg,
             "held": held,
+            "decoupling_bound": ps.decoupling_bound,
         }
+        x_end = None
+        if ps.x_to == "optimum":
+            r = results.get(ps.mechanism)
+            if r is None or not r.success or ps.x not in r.objectives:
+                out.append({**entry, "table": None, "points": 0, "non_dominated": None,
+                            "error": f"x_to: optimum: {ps.mechanism} has no optimum"})  # fmt: skip
+                continue
+            x_end = float(r.objectives[ps.x])
+            entry["x_end"] = x_end
+        refs = _pareto_references(run, ps, results, findings or {})
+        if refs:
+            entry["references"] = refs
         with run.progress.task(f"pareto {ps.mechanism} {ps.x}/{ps.y}", total) as advance:
             try:
                 frame = pareto_front(
@@ -295,6 +360,7 @@ def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]
                     map_fn=run.mapper(f"pareto:{i}", advance),
                     seed=run.spec.seed,
                     hold=held,
+                    x_end=x_end,
                 )
             except HsarmError as exc:  # an infeasible anchor: the front does not exist
                 out.append(
@@ -305,6 +371,8 @@ def _pareto(run: _Run, results: dict[str, DesignResult]) -> list[dict[str, Any]]
         sense = "max" if OBJECTIVES[ps.y].sense == "max" else "min"
         bound = ">=" if OBJECTIVES[ps.x].sense == "max" else "<="
         kept = f"; held no worse than at the optimum: {', '.join(held)}" if held else ""
+        if ps.decoupling_bound == "none":
+            kept += "; the study's decoupling bound left out"
         run.write_table(
             name,
             frame,
@@ -453,6 +521,30 @@ def _workspace_tables(run: _Run, results: dict[str, DesignResult]) -> None:
             design_drawing_table(problem.mechanism, stages.get("optimised", stages["initial"])),
             f"{name} links at theta2 = 60 deg, elbow = 90 deg, to scale",
         )
+
+
+def _stiffness_table(run: _Run, results: dict[str, DesignResult]) -> None:
+    """``tables/stiffness_breakdown.csv``: each optimum's tip deflection at its worst
+    configuration split into each drive's torsion and each link's bending
+    (hsarm.arm_measures.stiffness_breakdown)."""
+    frames = [
+        stiffness_breakdown(
+            run.setup, problem, {k: float(v) for k, v in results[name].parameters.items()}, name
+        )
+        for name, problem in run.setup.problems.items()
+        if results[name].parameters
+    ]
+    if not frames:
+        return
+    payload = float(run.spec.whole_arm.payload_range_kg[1])
+    run.write_table(
+        "stiffness_breakdown.csv",
+        pd.concat(frames, ignore_index=True),
+        f"static tool deflection of each optimum under gravity and the {payload:g} kg payload at "
+        "its worst workspace configuration, split into each harmonic drive's torsion "
+        "(three-slope curve) and each link's bending (Euler-Bernoulli; coupler paths: levers' "
+        "bending and the coupler's stretch); along_total_mm adds up to the total",
+    )
 
 
 def _hardware_rows(hardware: tuple[Any, ...]) -> list[dict[str, Any]]:
@@ -917,7 +1009,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
     with run.phase("findings"):
         findings = _findings(run, results)
     with run.phase("pareto"):
-        pareto = _pareto(run, results)
+        pareto = _pareto(run, results, findings)
     with run.phase("select"):
         selection, chosen = _select_and_export(run, results)
     with run.phase("validate"):
@@ -927,6 +1019,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
         motion = _motion(run, chosen)
     with run.phase("tables"):
         _workspace_tables(run, results)
+        _stiffness_table(run, results)
         run.write_table(
             "comparison.csv",
             selection.table.reset_index(),
