@@ -8,13 +8,15 @@
 * :mod:`.reachability` -- TOPP-RA's controllable sets and greedy pass [pham2018]_.
 * :mod:`.result` -- :class:`TimeOptimalTrajectory`, the parametrised path.
 * :mod:`.time_optimal` -- :func:`time_optimal`, the problem put together and checked
-  between grid points.
+  between grid points; :func:`prepare_path` -> :class:`PreparedPath`, a path sampled
+  with its dynamics once and timed under many limits and hardware sets.
 * :mod:`.moves` -- minimum-time point-to-point moves on the joint line and on the
   straight tool line (closed-form IK, the branch continuous with the start).
 * :mod:`.thermal` -- a move repeated with a dwell: RMS torque, winding temperature, the
   shortest sustainable cycle.
 * :mod:`.cycle` -- the standard pick-and-place cycle (25 mm up, 305 mm across, 25 mm
-  down and back, 1 kg) as a tool path, timed time-optimally [adept-cycle]_.
+  down and back, 1 kg) as a tool path, timed time-optimally [adept-cycle]_;
+  :func:`prepare_standard_cycle` -> :class:`PreparedCycle` to time it repeatedly.
 """
 
 from .constraints import AccelerationLimit, Constraint, Rows, TorqueLimit, VelocityLimit
@@ -26,8 +28,10 @@ from .cycle import (
     TOOL_DOWN,
     CyclePath,
     CycleTiming,
+    PreparedCycle,
     ToolPolyline,
     concatenate_moves,
+    prepare_standard_cycle,
     standard_cycle,
     standard_cycle_corners,
     standard_cycle_path,
@@ -43,7 +47,7 @@ from .moves import ik_branch, time_optimal_line, time_optimal_move, tool_line_pa
 from .path import COORDINATES, JointLine, PathSamples, sample_path
 from .result import TimeOptimalTrajectory
 from .thermal import ThermalCycle, motor_torque_trace, sustained_cycle, thermal_cycle
-from .time_optimal import time_optimal
+from .time_optimal import PreparedPath, prepare_path, time_optimal
 
 __all__ = [
     "COORDINATES",
@@ -60,6 +64,8 @@ __all__ = [
     "JointLine",
     "MotorTorqueLimit",
     "PathSamples",
+    "PreparedCycle",
+    "PreparedPath",
     "Rows",
     "ShaftSpeedLimit",
     "ThermalCycle",
@@ -72,6 +78,8 @@ __all__ = [
     "envelope_constraints",
     "ik_branch",
     "motor_torque_trace",
+    "prepare_path",
+    "prepare_standard_cycle",
     "sample_path",
     "standard_cycle",
     "standard_cycle_corners",

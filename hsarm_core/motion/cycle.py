@@ -43,7 +43,7 @@ from ..trajectory import Trajectory
 from ..validators import check_positive, check_shape
 from .moves import IK_SAMPLES, ik_branch
 from .result import TimeOptimalTrajectory
-from .time_optimal import time_optimal
+from .time_optimal import PreparedPath, _prepare
 
 __all__ = [
     "STANDARD_ACROSS",
@@ -53,8 +53,10 @@ __all__ = [
     "TOOL_DOWN",
     "CyclePath",
     "CycleTiming",
+    "PreparedCycle",
     "ToolPolyline",
     "concatenate_moves",
+    "prepare_standard_cycle",
     "standard_cycle",
     "standard_cycle_corners",
     "standard_cycle_path",
@@ -497,42 +499,137 @@ def standard_cycle(
     >>> c.leg_names, c.path_kind, 0.2 < c.cycle_time < 1.0
     (('out', 'back'), 'rounded', True)
     """
-    dwell = check_positive(dwell, "dwell", allow_zero=True)
+    return prepare_standard_cycle(
+        arm,
+        start,
+        direction,
+        payload_kg=payload_kg,
+        corner_radius=corner_radius,
+        n_grid=n_grid,
+        n_ik=n_ik,
+        q_reference=q_reference,
+        dynamics=dynamics,
+    ).time(
+        hardware=hardware, velocity=velocity, acceleration=acceleration, torque=torque, dwell=dwell
+    )
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class PreparedCycle:
+    """The standard cycle's geometry and its legs' dynamics, computed once, to be timed
+    under many hardware sets and limits (:func:`prepare_standard_cycle`).
+
+    Attributes
+    ----------
+    geometry : CyclePath
+        Corners, tool paths and joint paths of the legs (the IK done).
+    arm : Arm
+        The arm carrying the payload.
+    payload : float [kg]
+    legs : tuple of PreparedPath
+        Each leg's path sampled with its links' inverse-dynamics terms
+        (:func:`~hsarm_core.motion.prepare_path`).
+    """
+
+    geometry: CyclePath
+    arm: Arm
+    payload: float
+    legs: tuple[PreparedPath, ...]
+
+    def time(
+        self,
+        *,
+        hardware: Sequence[JointHardware] | None = None,
+        velocity: Any = None,
+        acceleration: Any = None,
+        torque: Any = None,
+        dwell: float = 0.0,
+    ) -> CycleTiming:
+        """The cycle timed time-optimally under these limits: :func:`standard_cycle`'s
+        result for the same arguments, without the IK, the path sampling or the link
+        dynamics (a new hardware set changes only the reflected drive inertia, added to
+        the prepared terms, and the envelope).
+
+        Parameters
+        ----------
+        hardware, velocity, acceleration, torque, dwell
+            As :func:`standard_cycle`.
+        """
+        dwell = check_positive(dwell, "dwell", allow_zero=True)
+        legs = tuple(
+            leg.time_optimal(
+                velocity=velocity, acceleration=acceleration, torque=torque, hardware=hardware
+            )
+            for leg in self.legs
+        )
+        pieces: list[Trajectory | float] = []
+        half = len(legs) // 2
+        for k, leg in enumerate(legs):
+            pieces.append(leg.to_trajectory())
+            if k + 1 in (half, len(legs)):
+                pieces.append(dwell)
+        g = self.geometry
+        return CycleTiming(
+            arm=self.arm,
+            corners=g.corners,
+            corner_radius=g.corner_radius,
+            payload=self.payload,
+            dwell=dwell,
+            q_start=g.q_start,
+            leg_names=g.leg_names,
+            polylines=g.polylines,
+            legs=legs,
+            trajectory=concatenate_moves(pieces, "standard_cycle"),
+        )
+
+
+def prepare_standard_cycle(
+    arm: Arm,
+    start: Any,
+    direction: Any,
+    *,
+    payload_kg: float = STANDARD_PAYLOAD,
+    corner_radius: float = STANDARD_CORNER_RADIUS,
+    n_grid: int = 100,
+    n_ik: int = IK_SAMPLES,
+    q_reference: Any = None,
+    dynamics: str = "numpy",
+) -> PreparedCycle:
+    """The standard cycle's geometry and dynamics terms, to time it many times.
+
+    ``prepare_standard_cycle(arm, start, direction, **geometry).time(**limits)`` equals
+    ``standard_cycle(arm, start, direction, **geometry, **limits)``; a co-design loop
+    over hardware (motors, gears, amplifiers) and joint bounds for one arm, payload and
+    placement prepares once and calls :meth:`PreparedCycle.time` for each candidate.
+
+    Parameters
+    ----------
+    arm, start, direction, payload_kg, corner_radius, n_grid, n_ik, q_reference, dynamics
+        As :func:`standard_cycle`.
+
+    Returns
+    -------
+    PreparedCycle
+
+    Raises
+    ------
+    ModelError
+        As :func:`standard_cycle` for the path (unreachable points, bad direction or
+        radius).
+
+    Examples
+    --------
+    >>> import hsarm_core as hc
+    >>> from hsarm_core.motion import prepare_standard_cycle
+    >>> arm = hc.load_arm("thesis")
+    >>> prep = prepare_standard_cycle(arm, [0.40, -0.1525, -0.10], [0, 1, 0])
+    >>> slow, fast = (prep.time(velocity=k * arm.max_velocity,
+    ...                         acceleration=k * arm.max_acceleration) for k in (1.0, 4.0))
+    >>> 0.4 < fast.cycle_time / slow.cycle_time < 0.6
+    True
+    """
     payload_kg = check_positive(payload_kg, "payload_kg", allow_zero=True)
     geometry = standard_cycle_path(arm, start, direction, corner_radius, n_ik, q_reference)
-    corners, r, q0 = geometry.corners, geometry.corner_radius, geometry.q_start
-    names, polylines = geometry.leg_names, geometry.polylines
     carried = arm.with_payload(payload_kg) if payload_kg > 0 else arm
-    legs: list[TimeOptimalTrajectory] = []
-    for path in geometry.paths:
-        legs.append(
-            time_optimal(
-                carried,
-                path,
-                velocity=velocity,
-                acceleration=acceleration,
-                torque=torque,
-                hardware=hardware,
-                n_grid=n_grid,
-                dynamics=dynamics,
-            )
-        )
-    pieces: list[Trajectory | float] = []
-    half = len(legs) // 2
-    for k, leg in enumerate(legs):
-        pieces.append(leg.to_trajectory())
-        if k + 1 in (half, len(legs)):
-            pieces.append(dwell)
-    trajectory = concatenate_moves(pieces, "standard_cycle")
-    return CycleTiming(
-        arm=carried,
-        corners=corners,
-        corner_radius=r,
-        payload=payload_kg,
-        dwell=dwell,
-        q_start=q0,
-        leg_names=names,
-        polylines=polylines,
-        legs=tuple(legs),
-        trajectory=trajectory,
-    )
+    legs = tuple(_prepare(carried, p, n_grid, "joint", dynamics, None) for p in geometry.paths)
+    return PreparedCycle(geometry, carried, payload_kg, legs)

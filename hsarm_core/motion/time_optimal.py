@@ -7,16 +7,18 @@ as in TOPP-RA [pham2018]_.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
 
 from ..arm import Arm
 from ..compiled import compiled_dynamics
-from ..dynamics import inverse_dynamics
+from ..dynamics import drive_inertia, inverse_dynamics
 from ..errors import ModelError
-from ..hardware import JointHardware, apply_hardware
+from ..hardware import JointHardware
 from ..validators import check_positive, check_vector
 from .constraints import (
     AccelerationLimit,
@@ -33,7 +35,15 @@ from .path import Coordinates, PathSamples, check_coordinates, check_path, sampl
 from .reachability import Unreachable, solve_reachability
 from .result import TimeOptimalTrajectory
 
-__all__ = ["BOUND_TOLERANCE", "CHECK_DENSITY", "DYNAMICS", "MAX_ROUNDS", "time_optimal"]
+__all__ = [
+    "BOUND_TOLERANCE",
+    "CHECK_DENSITY",
+    "DYNAMICS",
+    "MAX_ROUNDS",
+    "PreparedPath",
+    "prepare_path",
+    "time_optimal",
+]
 
 Dynamics = Literal["numpy", "compiled"]
 #: How the inverse dynamics run: :func:`hsarm_core.inverse_dynamics` (NumPy) or the same
@@ -87,24 +97,32 @@ def _inverse_dynamics(arm: Arm, dynamics: str) -> Callable[..., np.ndarray]:
 
 
 def _torque_terms(
-    ident: Callable[..., np.ndarray], p: PathSamples
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``tau = a u + b x + c`` (DH joint torques) by one batched Newton-Euler call.
+    ident: Callable[..., np.ndarray], *samples: PathSamples
+) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """``tau = a u + b x + c`` (DH joint torques) at each set of samples, by one batched
+    Newton-Euler call for all of them.
 
     ``a = M q'`` = ID(q, 0, q') - g, ``b = M q'' + C(q, q') q'`` = ID(q, q', q'') - g,
-    ``c = g`` = ID(q, 0, 0) ((2.2.2); drive inertia included as the arm carries
-    it). ``C(q, qd) qd`` is quadratic in ``qd``, so at any ``(u, x)`` the sum is the
-    exact inverse-dynamics torque.
+    ``c = g`` = ID(q, 0, 0) ((2.2.2); with the drive inertia the arm carries). ``C(q, qd) qd``
+    is quadratic in ``qd``, so at any ``(u, x)`` the sum is the exact inverse-dynamics
+    torque.
     """
-    m = p.size
-    zero = np.zeros_like(p.q)
+    q = np.concatenate([p.q for p in samples])
+    dq = np.concatenate([p.dq for p in samples])
+    ddq = np.concatenate([p.ddq for p in samples])
+    zero = np.zeros_like(q)
+    m = q.shape[0]
     tau = ident(
-        np.concatenate([p.q, p.q, p.q]),
-        np.concatenate([zero, p.dq, zero]),
-        np.concatenate([p.dq, p.ddq, zero]),
+        np.concatenate([q, q, q]), np.concatenate([zero, dq, zero]), np.concatenate([dq, ddq, zero])
     )
     g = tau[2 * m :]
-    return tau[:m] - g, tau[m : 2 * m] - g, g
+    a, b = tau[:m] - g, tau[m : 2 * m] - g
+    out, k = [], 0
+    for p in samples:
+        sl = slice(k, k + p.size)
+        out.append((a[sl], b[sl], g[sl]))
+        k += p.size
+    return out
 
 
 def _stack(rows: Sequence[Rows]) -> tuple[np.ndarray, ...]:
@@ -188,9 +206,10 @@ def _constraints(
     torque: Any,
     hardware: Sequence[JointHardware] | None,
     coordinates: Coordinates,
-) -> tuple[list[Constraint], Arm]:
-    """The limits as constraint objects, and the arm the dynamics run on (with the
-    hardware's reflected inertia when ``hardware`` is given)."""
+) -> tuple[list[Constraint], np.ndarray]:
+    """The limits as constraint objects, and the reflected drive inertia in DH joint
+    coordinates the dynamics carry: the hardware's (as
+    :func:`~hsarm_core.hardware.apply_hardware` gives the arm) or the arm's own."""
     n = arm.n_joints
     if hardware is None and velocity is None:
         raise ModelError("velocity: needed without hardware (nothing else bounds the speed)")
@@ -204,9 +223,11 @@ def _constraints(
     if torque is not None:
         constraints.append(TorqueLimit(_limits(torque, "torque", n), coordinates))
     if hardware is None:
-        return constraints, arm
+        return constraints, drive_inertia(arm, "joint")
     hw = _check_hardware(hardware, n)
-    return [*constraints, *envelope_constraints(hw)], apply_hardware(arm, hw)
+    Pi = np.linalg.inv(arm.actuator_matrix)
+    D = Pi.T @ np.diag([h.reflected_inertia for h in hw]) @ Pi
+    return [*constraints, *envelope_constraints(hw)], D
 
 
 def _solve(
@@ -384,37 +405,212 @@ def time_optimal(
     >>> round(tr.duration, 6)
     1.0
     """
+    return _prepare(arm, path, n_grid, coordinates, dynamics, None).time_optimal(
+        velocity=velocity,
+        acceleration=acceleration,
+        torque=torque,
+        hardware=hardware,
+        sd_start=sd_start,
+        sd_end=sd_end,
+    )
+
+
+def _check_grid(n_grid: Any) -> int:
+    if isinstance(n_grid, bool) or not isinstance(n_grid, int | np.integer) or n_grid < 2:
+        raise ModelError(f"n_grid: expected an integer >= 2, got {n_grid!r}")
+    return int(n_grid)
+
+
+def _without_drives(arm: Arm) -> Arm:
+    """The arm with no reflected drive inertia (the links alone)."""
+    if not np.any(arm.drive_inertia_matrix()):
+        return arm
+    return arm.replace(joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in arm.joints))
+
+
+def _drive_terms(D: np.ndarray, p: PathSamples) -> tuple[np.ndarray, np.ndarray]:
+    """The reflected drive inertia's torque ``D q_ddot = (D q') u + (D q'') x`` (DH joint
+    torques; ``D`` in joint coordinates, :func:`hsarm_core.dynamics.drive_inertia`)."""
+    return p.dq @ D.T, p.ddq @ D.T
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class PreparedPath:
+    """A geometric path sampled once for repeated time-optimal timing.
+
+    Everything :func:`time_optimal` computes from the path and the arm alone: the path
+    and its derivatives at the grid and at the check points between them
+    (``CHECK_DENSITY`` per segment), and the links' inverse-dynamics terms
+    ``tau = a u + b x + c`` there (one batched call each). The reflected drive inertia
+    ``D q_ddot`` ((2.2.2)) is affine in ``(u, x)`` too and added per timing, so
+    :meth:`time_optimal` takes any hardware (any gear ratios and rotor inertias) and
+    any bounds without evaluating the path or the dynamics again. Made by
+    :func:`prepare_path`.
+
+    Attributes
+    ----------
+    arm : Arm
+        The arm the path is for (its own drive inertia used when no hardware is given).
+    path : callable ``path(s, nu=0)``
+    coordinates : {'joint', 'actuator'}
+    grid : ndarray, shape (n_grid,)
+        The path parameters of the grid, 0 to 1.
+    """
+
+    arm: Arm
+    path: Any
+    coordinates: str
+    grid: np.ndarray
+    _grid_path: PathSamples = field(repr=False)
+    _grid_terms: tuple[np.ndarray, ...] | None = field(repr=False)
+    _chk: PathSamples = field(repr=False)
+    _chk_terms: tuple[np.ndarray, ...] | None = field(repr=False)
+    _seg_chk: np.ndarray = field(repr=False)
+    _ds_chk: np.ndarray = field(repr=False)
+    _dynamics: str = field(repr=False)
+
+    @property
+    def n_grid(self) -> int:
+        return int(self.grid.size)
+
+    def _terms(self, which: str, D: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        p, t = (
+            (self._grid_path, self._grid_terms) if which == "grid" else (self._chk, self._chk_terms)
+        )
+        if t is None:  # deferred by time_optimal until a limit needs the torque
+            ident = _inverse_dynamics(_without_drives(self.arm), self._dynamics)
+            g, c = _torque_terms(ident, self._grid_path, self._chk)
+            object.__setattr__(self, "_grid_terms", g)
+            object.__setattr__(self, "_chk_terms", c)
+            t = g if which == "grid" else c
+        a, b, c = t
+        if D is None or not np.any(D):
+            return a, b, c
+        da, db = _drive_terms(D, p)
+        return a + da, b + db, c
+
+    def time_optimal(
+        self,
+        *,
+        velocity: Any = None,
+        acceleration: Any = None,
+        torque: Any = None,
+        hardware: Sequence[JointHardware] | None = None,
+        sd_start: float = 0.0,
+        sd_end: float = 0.0,
+    ) -> TimeOptimalTrajectory:
+        """The time-optimal parametrisation of the prepared path under these limits.
+
+        The same as :func:`time_optimal` with this path, arm, ``n_grid``,
+        ``coordinates`` and ``dynamics`` (equal results), without sampling the path or
+        running the dynamics again: the parameters are :func:`time_optimal`'s.
+        """
+        return _time(self, velocity, acceleration, torque, hardware, sd_start, sd_end)
+
+
+def prepare_path(
+    arm: Arm,
+    path: Any,
+    *,
+    n_grid: int = 100,
+    coordinates: Coordinates = "joint",
+    dynamics: Dynamics = "numpy",
+) -> PreparedPath:
+    """Sample a path and its dynamics once, to time it under many limits and hardware.
+
+    ``prepare_path(arm, path, n_grid=n).time_optimal(**limits)`` equals
+    ``time_optimal(arm, path, n_grid=n, **limits)``; the prepared path keeps the path
+    samples and the links' inverse-dynamics terms at the grid and check points, so each
+    further timing (other hardware: motors, gears, amplifiers, their reflected
+    inertia; other bounds) costs only the reachability solves and the check.
+
+    Parameters
+    ----------
+    arm, path, n_grid, coordinates, dynamics
+        As :func:`time_optimal` (the payload, if any, carried by ``arm``).
+
+    Returns
+    -------
+    PreparedPath
+
+    Examples
+    --------
+    >>> import numpy as np, hsarm_core as hc
+    >>> from hsarm_core.motion import JointLine, prepare_path
+    >>> arm = hc.load_arm("thesis")
+    >>> line = JointLine(np.zeros(6), np.array([1.0, 0, 0, 0, 0, 0]))
+    >>> prep = prepare_path(arm, line, n_grid=51)
+    >>> [round(prep.time_optimal(velocity=100.0, acceleration=a).duration, 6) for a in (4, 16)]
+    [1.0, 0.5]
+    """
+    return _prepare(arm, path, n_grid, coordinates, dynamics, True)
+
+
+def _prepare(
+    arm: Arm,
+    path: Any,
+    n_grid: Any,
+    coordinates: str,
+    dynamics: str,
+    with_dynamics: bool | None,
+) -> PreparedPath:
+    """:func:`prepare_path`; ``with_dynamics=None`` defers the dynamics to the first
+    timing that needs them."""
     n = arm.n_joints
     coordinates = check_coordinates(coordinates)
     path = check_path(path, n)
-    constraints, dyn_arm = _constraints(arm, velocity, acceleration, torque, hardware, coordinates)
-    if isinstance(n_grid, bool) or not isinstance(n_grid, int | np.integer) or n_grid < 2:
-        raise ModelError(f"n_grid: expected an integer >= 2, got {n_grid!r}")
-    x_start = check_positive(sd_start, "sd_start", allow_zero=True) ** 2
-    x_end = check_positive(sd_end, "sd_end", allow_zero=True) ** 2
-
-    s = np.linspace(0.0, 1.0, int(n_grid))
+    n_grid = _check_grid(n_grid)
+    if dynamics not in DYNAMICS:
+        choices = ", ".join(repr(d) for d in DYNAMICS)
+        raise ModelError(f"dynamics: expected one of {choices}, got {dynamics!r}")
+    s = np.linspace(0.0, 1.0, n_grid)
     delta = np.diff(s)
     N = delta.size
-    P = arm.actuator_matrix
-    needs_torque = any(c.needs_torque for c in constraints)
-    ident = _inverse_dynamics(dyn_arm, dynamics) if needs_torque else None
     grid_path = sample_path(arm, path, s, coordinates)
-    grid = GridTerms(
-        grid_path, *(_torque_terms(ident, grid_path) if needs_torque else (None,) * 3), P
-    )
-    linear = [c for c in constraints if not c.needs_linearisation]
-    nonlinear = [c for c in constraints if c.needs_linearisation]
-    ordered = linear + nonlinear
-    fixed_rows = [c.rows(grid, None) for c in linear]
-    x_cap = _x_cap([r for c, r in zip(linear, fixed_rows) if c.speed_only])
-
     # Check points: CHECK_DENSITY per segment, both ends included.
     frac = np.linspace(0.0, 1.0, CHECK_DENSITY + 1)
     ds_chk = (delta[:, None] * frac[None, :]).reshape(-1)
     seg_chk = np.repeat(np.arange(N), frac.size)
     chk = sample_path(arm, path, s[seg_chk] + ds_chk, coordinates)
-    chk_terms = _torque_terms(ident, chk) if needs_torque else None
+    grid_terms = chk_terms = None
+    if with_dynamics:
+        ident = _inverse_dynamics(_without_drives(arm), dynamics)
+        grid_terms, chk_terms = _torque_terms(ident, grid_path, chk)
+    return PreparedPath(
+        arm, path, coordinates, s, grid_path, grid_terms, chk, chk_terms, seg_chk, ds_chk, dynamics
+    )
+
+
+def _time(
+    prep: PreparedPath,
+    velocity: Any,
+    acceleration: Any,
+    torque: Any,
+    hardware: Sequence[JointHardware] | None,
+    sd_start: float,
+    sd_end: float,
+) -> TimeOptimalTrajectory:
+    """The reachability solves and the check between grid points (:func:`time_optimal`)."""
+    arm = prep.arm
+    constraints, D = _constraints(arm, velocity, acceleration, torque, hardware, prep.coordinates)
+    x_start = check_positive(sd_start, "sd_start", allow_zero=True) ** 2
+    x_end = check_positive(sd_end, "sd_end", allow_zero=True) ** 2
+
+    s = prep.grid
+    delta = np.diff(s)
+    N = delta.size
+    P = arm.actuator_matrix
+    needs_torque = any(c.needs_torque for c in constraints)
+    grid_path, chk = prep._grid_path, prep._chk
+    grid = GridTerms(grid_path, *(prep._terms("grid", D) if needs_torque else (None,) * 3), P)
+    chk_terms = prep._terms("chk", D) if needs_torque else None
+    seg_chk, ds_chk = prep._seg_chk, prep._ds_chk
+    per_segment = CHECK_DENSITY + 1
+    linear = [c for c in constraints if not c.needs_linearisation]
+    nonlinear = [c for c in constraints if c.needs_linearisation]
+    ordered = linear + nonlinear
+    fixed_rows = [c.rows(grid, None) for c in linear]
+    x_cap = _x_cap([r for c, r in zip(linear, fixed_rows) if c.speed_only])
 
     x_ref = x_cap.copy()
     scale: np.ndarray | None = None
@@ -441,7 +637,7 @@ def time_optimal(
         prev = (x, u)
         state = _check_state(chk, chk_terms, seg_chk, ds_chk, changed, x, u, P)
         if state.x.size:
-            _update_ratios(ordered, state, frac.size, changed, ratios, end_ratios)
+            _update_ratios(ordered, state, per_segment, changed, ratios, end_ratios)
         violated = _tighten(ordered, rows, ratios, scale, tightened, end_ratios)
         settled = not nonlinear or abs(prev_T - T) <= LINEARISATION_RTOL * T
         if (not violated and settled) or rounds == MAX_ROUNDS:
@@ -454,8 +650,8 @@ def time_optimal(
     times = np.concatenate([[0.0], np.cumsum(2.0 * delta / (sq[:-1] + sq[1:]))])
     return TimeOptimalTrajectory(
         arm=arm,
-        path=path,
-        coordinates=coordinates,
+        path=prep.path,
+        coordinates=prep.coordinates,
         grid=s,
         sd=sq,
         sdd=u,
