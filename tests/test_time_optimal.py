@@ -71,6 +71,40 @@ def test_one_joint_under_a_torque_bound_is_bang_bang(thesis_arm):
     assert set(tr.active) == {"torque j1"}
 
 
+def test_the_gear_efficiency_scales_a_current_limited_bang_bang(thesis_arm, hardware):
+    """One joint against its motor's current limit through a gear of efficiency eta:
+    ``|tau| / (N eta) <= T_max`` both ways (driving, and conservatively when braking),
+    so ``2 sqrt(theta / a)`` with ``a = N eta T_max / (M11 + N^2 J)``."""
+    from hsarm_core.motion import drive_efficiency
+
+    h0 = hardware[0]
+    drive = dataclasses.replace(
+        h0.drive,
+        no_load_running_torque=1e-9,
+        repeated_peak_torque=1e6,
+        momentary_peak_torque=1e6,
+    )
+    amp = dataclasses.replace(h0.amplifier, max_output_voltage=1e6, supply_voltage=1e6)
+    h = dataclasses.replace(h0, drive=drive, amplifier=amp)
+    hw = (h, *hardware[1:])
+    eta = drive_efficiency(hw)[0]
+    # the catalogue law at rated torque, its lower end over the speed range
+    expect = min(
+        float(drive.efficiency(w, drive.rated_torque, 25.0)) for w in (0.0, drive.max_input_speed)
+    )
+    assert eta == pytest.approx(expect) and 0.3 < eta < 1.0
+    theta = 0.2
+    line = _waist_line(theta)
+    M11 = hc.mass_matrix(thesis_arm, line(0.0))[0, 0]
+    a = h.ratio * eta * h.motor_torque_limit / (M11 + h.reflected_inertia)
+    tr = hc.time_optimal(thesis_arm, line, velocity=100.0, acceleration=1e4, hardware=hw, n_grid=41)
+    assert tr.converged
+    assert tr.duration == pytest.approx(2 * np.sqrt(theta / a), rel=1e-6)
+    assert set(tr.active) == {"motor_current j1"}
+    w_peak = h.ratio * np.sqrt(theta * a)  # the speeds do not bind
+    assert w_peak < min(h.motor.max_speed, drive.max_input_speed)
+
+
 def test_a_voltage_limited_motor_reaches_its_envelopes_no_load_speed(thesis_arm, hardware):
     amp = dataclasses.replace(hardware[0].amplifier, max_output_voltage=60.0)
     hw = (dataclasses.replace(hardware[0], amplifier=amp), *hardware[1:])
@@ -122,6 +156,8 @@ def test_joint_bounds_hold_at_twenty_times_the_grid_density(thesis_arm, spline):
 
 
 def test_the_hardware_envelope_holds_at_twenty_times_the_grid_density(thesis_arm, spline, hardware):
+    from hsarm_core.motion import drive_efficiency
+
     n = 100
     tr = hc.time_optimal(
         thesis_arm, spline, velocity=10 * VMAX, acceleration=10 * AMAX, hardware=hardware, n_grid=n
@@ -133,9 +169,11 @@ def test_the_hardware_envelope_holds_at_twenty_times_the_grid_density(thesis_arm
     tau = hc.inverse_dynamics(arm, q, qd, qdd, coordinates="actuator")
     phid = hc.joint_to_actuator(thesis_arm, qd) - hc.joint_to_actuator(thesis_arm, 0 * qd[0])
     phidd = hc.joint_to_actuator(thesis_arm, qdd) - hc.joint_to_actuator(thesis_arm, 0 * qd[0])
+    eta = drive_efficiency(hardware)
     for k, h in enumerate(hardware):
         w = h.ratio * phid[:, k]
-        tau_m = tau[:, k] / h.ratio + h.drive.friction_torque(w)
+        tau_in = hc.hardware.laws.geared_input_torque(tau[:, k], w, h.ratio, eta[k])
+        tau_m = tau_in + h.drive.friction_torque(w)
         volts = h.motor.voltage(h.motor.current(tau_m), w)
         out = tau[:, k] - h.reflected_inertia * phidd[:, k]
         assert _held(np.abs(w) / h.motor.max_speed) <= 1 + TOL

@@ -24,7 +24,9 @@ SI units throughout: rad, rad/s, N m, N m/rad, A, V, ohm, W.
 * **Drive losses**: the no-load running torque plus a load-dependent loss with a smooth
   sign (:func:`drive_friction_torque`), its load coefficient calibrated on the rated
   efficiency (:func:`load_loss_from_rated_efficiency`), and the catalogue efficiency
-  ``eta(n, T, theta)`` (:func:`rated_efficiency_at`, :func:`efficiency_torque_factor`).
+  ``eta(n, T, theta)`` (:func:`rated_efficiency_at`, :func:`efficiency_torque_factor`),
+  and the input torque that passes an output torque through a gear of efficiency ``eta``
+  (:func:`geared_input_torque`).
 * **Command chain**: the output torque the D/A span and the amplifier's peak current allow
   (:func:`commanded_torque_limit`).
 * **Sensor**: the counts of an incremental sensor and the angle they read
@@ -49,6 +51,7 @@ __all__ = [
     "drive_friction_torque",
     "efficiency_loss_torque",
     "efficiency_torque_factor",
+    "geared_input_torque",
     "hysteresis_cycle_energy",
     "hysteresis_parameters",
     "hysteresis_torque_update",
@@ -530,6 +533,38 @@ def efficiency_loss_torque(
     xc = fmax(x, x1)
     g = xc / interp(xc, xs, ys)
     return (rated_torque / ratio) * (g / rated_efficiency - x) * tanh(input_speed / smoothing_speed)
+
+
+def geared_input_torque(
+    output_torque: Scalar, input_speed: Scalar, ratio: Scalar, efficiency: Scalar
+) -> Scalar:
+    """The input torque that carries ``output_torque`` through a gear of efficiency ``eta``.
+
+    Driving (power flowing from the input to the output, ``T_out w > 0``) the input
+    supplies the loss, ``T_in = T_out / (N eta)``; back-driven (the load drives,
+    ``T_out w < 0``) the loss is taken from the load and the input holds only
+    ``T_in = eta T_out / N`` (the same efficiency both ways: the catalogue gives no
+    back-driving efficiency, [hd-csf-catalogue]); at rest (``w = 0``, no power flows)
+    ``T_out / N``.
+
+    Parameters
+    ----------
+    output_torque : scalar [N m]
+    input_speed : scalar [rad/s]
+        Its sign against the torque's says who drives.
+    ratio : scalar
+        ``N``.
+    efficiency : scalar
+        ``eta`` in (0, 1].
+
+    Examples
+    --------
+    >>> [round(float(geared_input_torque(80.0, w, 100.0, 0.8)), 12) for w in (1.0, -1.0, 0.0)]
+    [1.0, 0.64, 0.8]
+    """
+    power = output_torque * input_speed
+    factor = where(power > 0.0, 1.0 / efficiency, where(power < 0.0, efficiency, 1.0))
+    return factor * output_torque / ratio
 
 
 # --------------------------------------------------------------------------- hysteresis

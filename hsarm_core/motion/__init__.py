@@ -41,7 +41,9 @@ from .envelope import (
     MotorTorqueLimit,
     ShaftSpeedLimit,
     VoltageLimit,
+    drive_efficiency,
     envelope_constraints,
+    motor_torque_at,
 )
 from .moves import ik_branch, time_optimal_line, time_optimal_move, tool_line_path
 from .path import COORDINATES, JointLine, PathSamples, sample_path
@@ -75,8 +77,10 @@ __all__ = [
     "VelocityLimit",
     "VoltageLimit",
     "concatenate_moves",
+    "drive_efficiency",
     "envelope_constraints",
     "ik_branch",
+    "motor_torque_at",
     "motor_torque_trace",
     "prepare_path",
     "prepare_standard_cycle",

@@ -8,13 +8,28 @@ makes it):
 
 * motor speed ``w = N phi' s_dot`` (:meth:`HarmonicDrive.input_speed`), within the
   motor's maximum speed and the gear's maximum input speed;
-* motor torque ``tau_m = tau_act / N + T_f(w)``, the drive friction
-  :meth:`HarmonicDrive.friction_torque`, within :attr:`JointHardware.motor_torque_limit`
-  (the motor's peak torque and the amplifier's peak current times ``Kt``);
+* motor torque ``tau_m = T_in(tau_act) + T_f(w)``: the actuator torque through the gear
+  at its efficiency ``eta`` (:func:`laws.geared_input_torque
+  <hsarm_core.hardware.laws.geared_input_torque>`: ``tau_act / (N eta)`` when the motor
+  drives, ``eta tau_act / N`` when the load back-drives it, ``tau_act / N`` at rest) plus the drive's no-load
+  friction :meth:`HarmonicDrive.friction_torque`, within
+  :attr:`JointHardware.motor_torque_limit` (the motor's peak torque and the amplifier's
+  peak current times ``Kt``). ``eta`` is a constant per joint, the catalogue efficiency
+  at rated torque (:meth:`HarmonicDrive.efficiency`, [hd-csf-catalogue]) at its lowest
+  over the drive's speed range, at 25 C (:func:`drive_efficiency`); as the sign of
+  ``tau_act w`` is not known ahead, a row holds for both ``1 / (N eta)`` and
+  ``eta / N`` (it is linear in that factor, so it holds for the one that applies);
 * the gear's output torque ``tau_act - N^2 J phi_ddot`` within its repeated peak torque;
 * the amplifier's output voltage against the motor's terminal voltage
   ``V = motor.voltage(motor.current(tau_m), w)`` (``R i + Ke w``: the torque available
   falls with speed).
+
+What this leaves out: the efficiency's fall at part load (the catalogue's torque factor:
+at the current limit the drive runs above its rated torque, where the factor is 1), its
+rise with temperature, and the reflected rotor inertia's torque, which is passed through
+the gear with the links' (conservative: it does not pass the teeth). The no-load
+running torque is counted on top of the rated efficiency, which already holds it at the
+rated point (conservative by ``T_nl``).
 
 No law is written here: every coefficient comes from evaluating the hardware objects'
 own methods. The voltage law is affine in current and speed, so its coefficients are
@@ -43,18 +58,68 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from ..hardware import laws
 from .constraints import GridTerms, Linearisation, Rows, State, symmetric_rows
 
 __all__ = [
+    "EFFICIENCY_TEMPERATURE_C",
     "DriveTorqueLimit",
     "MotorTorqueLimit",
     "ShaftSpeedLimit",
     "VoltageLimit",
+    "drive_efficiency",
     "envelope_constraints",
+    "motor_torque_at",
 ]
 
 #: Smallest ``x_ref / x_cap`` a tangent is taken at (an infinitely steep tangent at 0).
 _X_REF_FLOOR = 1e-9
+
+
+#: Temperature the drives' efficiency is taken at [deg C] (the catalogue's reference).
+EFFICIENCY_TEMPERATURE_C = 25.0
+
+
+def drive_efficiency(hardware: Sequence[Any]) -> np.ndarray:
+    """The gear efficiency the envelope applies, per joint, shape (n,).
+
+    The catalogue efficiency at rated output torque (:meth:`HarmonicDrive.efficiency`:
+    the rated efficiency corrected for speed and temperature, [hd-csf-catalogue]) at
+    :data:`EFFICIENCY_TEMPERATURE_C`, the lower of its values at standstill and at the
+    drive's maximum input speed (it is linear in the speed): a bound over every speed
+    the motion can reach.
+    """
+    out = []
+    for h in hardware:
+        d = h.drive
+        w = np.array([0.0, d.max_input_speed])
+        eta = d.efficiency(w, d.rated_torque, EFFICIENCY_TEMPERATURE_C)
+        out.append(float(np.min(eta)))
+    return np.array(out)
+
+
+def motor_torque_at(h: Any, tau_act: Any, w: Any, efficiency: float) -> np.ndarray:
+    """Motor torque ``T_in(tau_act) + T_f(w)`` [N m] of one joint: the actuator torque
+    through the gear (:func:`laws.geared_input_torque
+    <hsarm_core.hardware.laws.geared_input_torque>`) plus the drive's no-load friction.
+
+    Parameters
+    ----------
+    h : JointHardware
+    tau_act : ndarray [N m]
+        Actuator torque (gear output side).
+    w : ndarray [rad/s]
+        Motor shaft speed.
+    efficiency : float
+        ``eta`` (:func:`drive_efficiency`).
+    """
+    tau_act = np.asarray(tau_act, dtype=float)
+    w = np.asarray(w, dtype=float)
+    return laws.geared_input_torque(tau_act, w, h.ratio, efficiency) + h.drive.friction_torque(w)
+
+
+def _eta(hardware: tuple[Any, ...], efficiency: np.ndarray | None) -> np.ndarray:
+    return drive_efficiency(hardware) if efficiency is None else np.asarray(efficiency, float)
 
 
 def _actuator(tau: np.ndarray, P: np.ndarray) -> np.ndarray:
@@ -118,14 +183,17 @@ class ShaftSpeedLimit:
 
 @dataclass(frozen=True, slots=True)
 class MotorTorqueLimit:
-    """``|tau_act / N + T_f(w)| <= min(T_peak, Kt I_peak,amp)`` (the current limit).
+    """``|T_in(tau_act) + T_f(w)| <= min(T_peak, Kt I_peak,amp)`` (the current limit).
 
     Parameters
     ----------
     hardware : tuple of JointHardware
+    efficiency : ndarray, shape (n,), optional
+        The gears' ``eta`` (default :func:`drive_efficiency`).
     """
 
     hardware: tuple[Any, ...]
+    efficiency: np.ndarray | None = None
     name: str = "motor_current"
     power: ClassVar[int] = 1
     needs_torque: ClassVar[bool] = True
@@ -138,8 +206,11 @@ class MotorTorqueLimit:
 
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
         P, dphi = terms.actuator_matrix, terms.path.dphi
-        N = np.array([h.ratio for h in self.hardware])
-        a, b, c = (_actuator(t, P) / N for t in (terms.torque_a, terms.torque_b, terms.torque_c))
+        # the driving factor 1 / (N eta) bounds |T_in| for either direction of power
+        k = 1.0 / (
+            np.array([h.ratio for h in self.hardware]) * _eta(self.hardware, self.efficiency)
+        )
+        a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
         x_cap = lin.x_cap if lin is not None else np.full(dphi.shape[0], np.inf)
         f = np.stack(
             [_friction_bound(h, dphi[:, k], x_cap) for k, h in enumerate(self.hardware)], 1
@@ -151,10 +222,11 @@ class MotorTorqueLimit:
     def motor_torque(self, state: State) -> np.ndarray:
         """``tau_m`` [N m], shape (M, n), with the friction at the actual speed."""
         tau = _actuator(state.torque, state.actuator_matrix)
+        eta = _eta(self.hardware, self.efficiency)
         out = np.empty_like(tau)
         for k, h in enumerate(self.hardware):
             w = _speed(h, state.path.dphi[:, k], state.sd[:, 0])
-            out[:, k] = tau[:, k] / h.ratio + h.drive.friction_torque(w)
+            out[:, k] = motor_torque_at(h, tau[:, k], w, eta[k])
         return out
 
     def ratio(self, state: State) -> np.ndarray:
@@ -223,9 +295,12 @@ class VoltageLimit:
     Parameters
     ----------
     hardware : tuple of JointHardware
+    efficiency : ndarray, shape (n,), optional
+        The gears' ``eta`` (default :func:`drive_efficiency`).
     """
 
     hardware: tuple[Any, ...]
+    efficiency: np.ndarray | None = None
     name: str = "voltage"
     power: ClassVar[int] = 1
     needs_torque: ClassVar[bool] = True
@@ -255,30 +330,39 @@ class VoltageLimit:
             raise ValueError("VoltageLimit.rows: needs a Linearisation (the sqrt(x) term)")
         P, dphi = terms.actuator_matrix, terms.path.dphi
         N = np.array([h.ratio for h in self.hardware])
+        eta = _eta(self.hardware, self.efficiency)
         rc, off, ke = self._coefficients()
-        k = rc / N
-        a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
         f = np.stack(
             [_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(self.hardware)], 1
         )
-        hi, lo = c + off + np.maximum(rc * f, 0.0), c + off + np.minimum(rc * f, 0.0)
+        hi, lo = off + np.maximum(rc * f, 0.0), off + np.minimum(rc * f, 0.0)
         g = ke * np.stack([_speed(h, dphi[:, j], 1.0) for j, h in enumerate(self.hardware)], 1)
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
         up = _sqrt_pieces(g, xr, xc)  # + g sqrt(x) on the upper side
         dn = _sqrt_pieces(-g, xr, xc)  # - g sqrt(x) on the lower side
-        lim = np.broadcast_to(self.limit, a.shape)
-        n = a.shape[1]
+        n = N.size
+        al, be, fx = [], [], []
+        # T_in = k tau_act with k = 1 / (N eta) (driving) or eta / N (back-driven): the
+        # rows hold for both, so for the one that applies
+        for k in (rc / (N * eta), rc * eta / N):
+            a, b, c = (
+                _actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c)
+            )
+            al += [a, a, -a, -a]
+            be += [b + up[0], b + up[2], -b + dn[0], -b + dn[2]]
+            fx += [-c - hi - up[1], -c - hi - up[3], c + lo - dn[1], c + lo - dn[3]]
+        lim = np.broadcast_to(self.limit, al[0].shape)
         return Rows(
-            alpha=np.concatenate([a, a, -a, -a], axis=1),
-            beta=np.concatenate([b + up[0], b + up[2], -b + dn[0], -b + dn[2]], axis=1),
-            fixed=np.concatenate([-hi - up[1], -hi - up[3], lo - dn[1], lo - dn[3]], axis=1),
-            limit=np.concatenate([lim] * 4, axis=1),
-            joint=np.tile(np.arange(n), 4),
+            alpha=np.concatenate(al, axis=1),
+            beta=np.concatenate(be, axis=1),
+            fixed=np.concatenate(fx, axis=1),
+            limit=np.concatenate([lim] * len(al), axis=1),
+            joint=np.tile(np.arange(n), len(al)),
             name=self.name,
         )
 
     def ratio(self, state: State) -> np.ndarray:
-        tau_m = MotorTorqueLimit(self.hardware).motor_torque(state)
+        tau_m = MotorTorqueLimit(self.hardware, self.efficiency).motor_torque(state)
         out = np.empty_like(tau_m)
         for j, h in enumerate(self.hardware):
             w = _speed(h, state.path.dphi[:, j], state.sd[:, 0])
@@ -289,10 +373,11 @@ class VoltageLimit:
 def envelope_constraints(hardware: Sequence[Any]) -> tuple[Any, ...]:
     """The full envelope of :mod:`.envelope` for one :class:`JointHardware` per joint."""
     hw = tuple(hardware)
+    eta = drive_efficiency(hw)
     return (
         ShaftSpeedLimit(hw, np.array([h.motor.max_speed for h in hw]), "motor_speed"),
         ShaftSpeedLimit(hw, np.array([h.drive.max_input_speed for h in hw]), "drive_input_speed"),
-        MotorTorqueLimit(hw),
+        MotorTorqueLimit(hw, eta),
         DriveTorqueLimit(hw),
-        VoltageLimit(hw),
+        VoltageLimit(hw, eta),
     )
