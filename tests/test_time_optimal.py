@@ -78,8 +78,9 @@ def test_the_gear_efficiency_scales_a_current_limited_bang_bang(thesis_arm, hard
     from hsarm_core.motion import drive_efficiency
 
     h0 = hardware[0]
-    drive = dataclasses.replace(
+    drive = dataclasses.replace(  # no speed correction: eta the rated efficiency at 25 C
         h0.drive,
+        efficiency_speed_slope=0.0,
         no_load_running_torque=1e-9,
         repeated_peak_torque=1e6,
         momentary_peak_torque=1e6,
@@ -87,12 +88,8 @@ def test_the_gear_efficiency_scales_a_current_limited_bang_bang(thesis_arm, hard
     amp = dataclasses.replace(h0.amplifier, max_output_voltage=1e6, supply_voltage=1e6)
     h = dataclasses.replace(h0, drive=drive, amplifier=amp)
     hw = (h, *hardware[1:])
-    eta = drive_efficiency(hw)[0]
-    # the catalogue law at rated torque, its lower end over the speed range
-    expect = min(
-        float(drive.efficiency(w, drive.rated_torque, 25.0)) for w in (0.0, drive.max_input_speed)
-    )
-    assert eta == pytest.approx(expect) and 0.3 < eta < 1.0
+    eta = float(drive_efficiency(hw, np.zeros(6))[0])
+    assert eta == pytest.approx(drive.rated_efficiency) and 0.3 < eta < 1.0
     theta = 0.2
     line = _waist_line(theta)
     M11 = hc.mass_matrix(thesis_arm, line(0.0))[0, 0]
@@ -169,10 +166,10 @@ def test_the_hardware_envelope_holds_at_twenty_times_the_grid_density(thesis_arm
     tau = hc.inverse_dynamics(arm, q, qd, qdd, coordinates="actuator")
     phid = hc.joint_to_actuator(thesis_arm, qd) - hc.joint_to_actuator(thesis_arm, 0 * qd[0])
     phidd = hc.joint_to_actuator(thesis_arm, qdd) - hc.joint_to_actuator(thesis_arm, 0 * qd[0])
-    eta = drive_efficiency(hardware)
     for k, h in enumerate(hardware):
         w = h.ratio * phid[:, k]
-        tau_in = hc.hardware.laws.geared_input_torque(tau[:, k], w, h.ratio, eta[k])
+        eta = drive_efficiency((h,), w[:, None])[:, 0]
+        tau_in = hc.hardware.laws.geared_input_torque(tau[:, k], w, h.ratio, eta)
         tau_m = tau_in + h.drive.friction_torque(w)
         volts = h.motor.voltage(h.motor.current(tau_m), w)
         out = tau[:, k] - h.reflected_inertia * phidd[:, k]

@@ -8,17 +8,20 @@ makes it):
 
 * motor speed ``w = N phi' s_dot`` (:meth:`HarmonicDrive.input_speed`), within the
   motor's maximum speed and the gear's maximum input speed;
-* motor torque ``tau_m = T_in(tau_act) + T_f(w)``: the actuator torque through the gear
-  at its efficiency ``eta`` (:func:`laws.geared_input_torque
+* motor torque ``tau_m = T_in(tau_act, w) + T_f(w)``: the actuator torque through the
+  gear at its efficiency ``eta(w)`` (:func:`laws.geared_input_torque
   <hsarm_core.hardware.laws.geared_input_torque>`: ``tau_act / (N eta)`` when the motor
-  drives, ``eta tau_act / N`` when the load back-drives it, ``tau_act / N`` at rest) plus the drive's no-load
-  friction :meth:`HarmonicDrive.friction_torque`, within
-  :attr:`JointHardware.motor_torque_limit` (the motor's peak torque and the amplifier's
-  peak current times ``Kt``). ``eta`` is a constant per joint, the catalogue efficiency
-  at rated torque (:meth:`HarmonicDrive.efficiency`, [hd-csf-catalogue]) at its lowest
-  over the drive's speed range, at 25 C (:func:`drive_efficiency`); as the sign of
-  ``tau_act w`` is not known ahead, a row holds for both ``1 / (N eta)`` and
-  ``eta / N`` (it is linear in that factor, so it holds for the one that applies);
+  drives, ``eta tau_act / N`` when the load back-drives it, ``tau_act / N`` at rest)
+  plus the drive's no-load friction :meth:`HarmonicDrive.friction_torque`, within
+  :attr:`JointHardware.motor_torque_limit` (the motor's peak torque and the
+  amplifier's peak current times ``Kt``). ``eta(w)`` is the catalogue efficiency at
+  rated torque, corrected for the input speed (:meth:`HarmonicDrive.efficiency`,
+  [hd-csf-catalogue]) at 25 C (:func:`drive_efficiency`). In the rows it is taken at
+  each grid point's least value over the speeds allowed there (up to ``x_cap``; the
+  correction is linear in the speed, so at standstill or at that speed), and as the sign of ``tau_act w`` is not known
+  ahead, a row holds for both ``1 / (N eta)`` and ``eta / N`` (it is linear in that
+  factor, so it holds for the one that applies, ``1 / N`` at rest included); the check
+  between grid points uses ``eta`` at the actual speed;
 * the gear's output torque ``tau_act - N^2 J phi_ddot`` within its repeated peak torque;
 * the amplifier's output voltage against the motor's terminal voltage
   ``V = motor.voltage(motor.current(tau_m), w)`` (``R i + Ke w``: the torque available
@@ -26,7 +29,7 @@ makes it):
 
 What this leaves out: the efficiency's fall at part load (the catalogue's torque factor:
 at the current limit the drive runs above its rated torque, where the factor is 1), its
-rise with temperature, and the reflected rotor inertia's torque, which is passed through
+rise with temperature (taken at 25 C), and the reflected rotor inertia's torque, which is passed through
 the gear with the links' (conservative: it does not pass the teeth). The no-load
 running torque is counted on top of the rated efficiency, which already holds it at the
 rated point (conservative by ``T_nl``).
@@ -80,28 +83,36 @@ _X_REF_FLOOR = 1e-9
 EFFICIENCY_TEMPERATURE_C = 25.0
 
 
-def drive_efficiency(hardware: Sequence[Any]) -> np.ndarray:
-    """The gear efficiency the envelope applies, per joint, shape (n,).
+def drive_efficiency(hardware: Sequence[Any], input_speed: Any) -> np.ndarray:
+    """The gear efficiency the envelope applies at the motor shaft speeds ``input_speed``.
 
     The catalogue efficiency at rated output torque (:meth:`HarmonicDrive.efficiency`:
-    the rated efficiency corrected for speed and temperature, [hd-csf-catalogue]) at
-    :data:`EFFICIENCY_TEMPERATURE_C`, the lower of its values at standstill and at the
-    drive's maximum input speed (it is linear in the speed): a bound over every speed
-    the motion can reach.
+    the rated efficiency corrected for the speed, [hd-csf-catalogue]) at
+    :data:`EFFICIENCY_TEMPERATURE_C`.
+
+    Parameters
+    ----------
+    hardware : sequence of JointHardware, length n
+    input_speed : ndarray, shape (M, n) or (n,) [rad/s]
+        Wave-generator (motor shaft) speed of each joint (sign ignored).
+
+    Returns
+    -------
+    eta : ndarray, the shape of ``input_speed``
     """
-    out = []
-    for h in hardware:
+    w = np.asarray(input_speed, dtype=float)
+    out = np.empty_like(w)
+    for k, h in enumerate(hardware):
         d = h.drive
-        w = np.array([0.0, d.max_input_speed])
-        eta = d.efficiency(w, d.rated_torque, EFFICIENCY_TEMPERATURE_C)
-        out.append(float(np.min(eta)))
-    return np.array(out)
+        out[..., k] = d.efficiency(w[..., k], d.rated_torque, EFFICIENCY_TEMPERATURE_C)
+    return out
 
 
-def motor_torque_at(h: Any, tau_act: Any, w: Any, efficiency: float) -> np.ndarray:
-    """Motor torque ``T_in(tau_act) + T_f(w)`` [N m] of one joint: the actuator torque
-    through the gear (:func:`laws.geared_input_torque
-    <hsarm_core.hardware.laws.geared_input_torque>`) plus the drive's no-load friction.
+def motor_torque_at(h: Any, tau_act: Any, w: Any) -> np.ndarray:
+    """Motor torque ``T_in(tau_act, w) + T_f(w)`` [N m] of one joint: the actuator torque
+    through the gear at its efficiency at the speed (:func:`laws.geared_input_torque
+    <hsarm_core.hardware.laws.geared_input_torque>`, :func:`drive_efficiency`) plus the
+    drive's no-load friction.
 
     Parameters
     ----------
@@ -109,17 +120,31 @@ def motor_torque_at(h: Any, tau_act: Any, w: Any, efficiency: float) -> np.ndarr
     tau_act : ndarray [N m]
         Actuator torque (gear output side).
     w : ndarray [rad/s]
-        Motor shaft speed.
-    efficiency : float
-        ``eta`` (:func:`drive_efficiency`).
+        Motor shaft speed, the shape of ``tau_act`` (or a scalar).
     """
     tau_act = np.asarray(tau_act, dtype=float)
-    w = np.asarray(w, dtype=float)
-    return laws.geared_input_torque(tau_act, w, h.ratio, efficiency) + h.drive.friction_torque(w)
+    w = np.broadcast_to(np.asarray(w, dtype=float), tau_act.shape)
+    eta = drive_efficiency((h,), w[..., None])[..., 0]
+    return laws.geared_input_torque(tau_act, w, h.ratio, eta) + h.drive.friction_torque(w)
 
 
-def _eta(hardware: tuple[Any, ...], efficiency: np.ndarray | None) -> np.ndarray:
-    return drive_efficiency(hardware) if efficiency is None else np.asarray(efficiency, float)
+def _efficiency_line(hardware: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """``eta(w) = e0 - sigma |w|`` per joint: the law's value at rest and its fall per
+    rad/s, as differences of evaluations (the correction is linear in the speed)."""
+    w1 = np.array([h.drive.max_input_speed for h in hardware])
+    e0 = drive_efficiency(hardware, np.zeros(w1.size))
+    return e0, (e0 - drive_efficiency(hardware, w1)) / w1
+
+
+def _eta_bound(hardware: tuple[Any, ...], dphi: np.ndarray, x_cap: np.ndarray) -> np.ndarray:
+    """The least efficiency at each grid point, at its fastest allowed speed, (M, n)."""
+    sd_cap = np.sqrt(np.where(np.isfinite(x_cap), x_cap, 0.0))[:, None]
+    w = np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(hardware)], 1) * sd_cap
+    w_max = np.array([h.drive.max_input_speed for h in hardware])
+    w = np.where(np.isfinite(x_cap)[:, None], np.abs(w), w_max)
+    # linear in the speed: its least value on [0, w] is at one of the two ends
+    at_rest = drive_efficiency(hardware, np.zeros(len(hardware)))
+    return np.minimum(drive_efficiency(hardware, np.minimum(w, w_max)), at_rest)
 
 
 def _actuator(tau: np.ndarray, P: np.ndarray) -> np.ndarray:
@@ -188,12 +213,9 @@ class MotorTorqueLimit:
     Parameters
     ----------
     hardware : tuple of JointHardware
-    efficiency : ndarray, shape (n,), optional
-        The gears' ``eta`` (default :func:`drive_efficiency`).
     """
 
     hardware: tuple[Any, ...]
-    efficiency: np.ndarray | None = None
     name: str = "motor_current"
     power: ClassVar[int] = 1
     needs_torque: ClassVar[bool] = True
@@ -205,28 +227,45 @@ class MotorTorqueLimit:
         return np.array([h.motor_torque_limit for h in self.hardware])
 
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
+        # Driving, |tau / (N eta(w)) + f| <= T with eta(w) = e0 - sigma |w| and
+        # |w| = c sqrt(x): |tau| / (N e0) + f + (sigma c / e0)(T - f) sqrt(x) <= T, the
+        # sqrt(x) term bounded as the back EMF (_sqrt_pieces: the tangent at x_ref where
+        # it works against the limit). Back-driven, eta |tau| / N is less: the same rows.
+        if lin is None:
+            raise ValueError("MotorTorqueLimit.rows: needs a Linearisation (the sqrt(x) term)")
         P, dphi = terms.actuator_matrix, terms.path.dphi
-        # the driving factor 1 / (N eta) bounds |T_in| for either direction of power
-        k = 1.0 / (
-            np.array([h.ratio for h in self.hardware]) * _eta(self.hardware, self.efficiency)
-        )
+        hw = self.hardware
+        N = np.array([h.ratio for h in hw])
+        e0, sigma = _efficiency_line(hw)
+        k = 1.0 / (N * e0)
         a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
-        x_cap = lin.x_cap if lin is not None else np.full(dphi.shape[0], np.inf)
-        f = np.stack(
-            [_friction_bound(h, dphi[:, k], x_cap) for k, h in enumerate(self.hardware)], 1
-        )
-        return symmetric_rows(
-            self.name, a, b, c + np.maximum(f, 0.0), self.limit, c + np.minimum(f, 0.0)
+        f = np.stack([_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(hw)], 1)
+        f_hi, f_lo = np.maximum(f, 0.0), np.minimum(f, 0.0)
+        T = self.limit
+        speed = np.abs(np.stack([_speed(h, dphi[:, j], 1.0) for j, h in enumerate(hw)], 1))
+        xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
+        up = _sqrt_pieces(sigma / e0 * speed * (T - f_hi), xr, xc)
+        dn = _sqrt_pieces(sigma / e0 * speed * (T + f_lo), xr, xc)
+        lim = np.broadcast_to(T, a.shape)
+        n = a.shape[1]
+        return Rows(
+            alpha=np.concatenate([a, a, -a, -a], axis=1),
+            beta=np.concatenate([b + up[0], b + up[2], -b + dn[0], -b + dn[2]], axis=1),
+            fixed=np.concatenate(
+                [-c - f_hi - up[1], -c - f_hi - up[3], c + f_lo - dn[1], c + f_lo - dn[3]], axis=1
+            ),
+            limit=np.concatenate([lim] * 4, axis=1),
+            joint=np.tile(np.arange(n), 4),
+            name=self.name,
         )
 
     def motor_torque(self, state: State) -> np.ndarray:
         """``tau_m`` [N m], shape (M, n), with the friction at the actual speed."""
         tau = _actuator(state.torque, state.actuator_matrix)
-        eta = _eta(self.hardware, self.efficiency)
         out = np.empty_like(tau)
         for k, h in enumerate(self.hardware):
             w = _speed(h, state.path.dphi[:, k], state.sd[:, 0])
-            out[:, k] = motor_torque_at(h, tau[:, k], w, eta[k])
+            out[:, k] = motor_torque_at(h, tau[:, k], w)
         return out
 
     def ratio(self, state: State) -> np.ndarray:
@@ -295,12 +334,9 @@ class VoltageLimit:
     Parameters
     ----------
     hardware : tuple of JointHardware
-    efficiency : ndarray, shape (n,), optional
-        The gears' ``eta`` (default :func:`drive_efficiency`).
     """
 
     hardware: tuple[Any, ...]
-    efficiency: np.ndarray | None = None
     name: str = "voltage"
     power: ClassVar[int] = 1
     needs_torque: ClassVar[bool] = True
@@ -330,7 +366,7 @@ class VoltageLimit:
             raise ValueError("VoltageLimit.rows: needs a Linearisation (the sqrt(x) term)")
         P, dphi = terms.actuator_matrix, terms.path.dphi
         N = np.array([h.ratio for h in self.hardware])
-        eta = _eta(self.hardware, self.efficiency)
+        eta = _eta_bound(self.hardware, dphi, lin.x_cap)
         rc, off, ke = self._coefficients()
         f = np.stack(
             [_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(self.hardware)], 1
@@ -362,7 +398,7 @@ class VoltageLimit:
         )
 
     def ratio(self, state: State) -> np.ndarray:
-        tau_m = MotorTorqueLimit(self.hardware, self.efficiency).motor_torque(state)
+        tau_m = MotorTorqueLimit(self.hardware).motor_torque(state)
         out = np.empty_like(tau_m)
         for j, h in enumerate(self.hardware):
             w = _speed(h, state.path.dphi[:, j], state.sd[:, 0])
@@ -373,11 +409,10 @@ class VoltageLimit:
 def envelope_constraints(hardware: Sequence[Any]) -> tuple[Any, ...]:
     """The full envelope of :mod:`.envelope` for one :class:`JointHardware` per joint."""
     hw = tuple(hardware)
-    eta = drive_efficiency(hw)
     return (
         ShaftSpeedLimit(hw, np.array([h.motor.max_speed for h in hw]), "motor_speed"),
         ShaftSpeedLimit(hw, np.array([h.drive.max_input_speed for h in hw]), "drive_input_speed"),
-        MotorTorqueLimit(hw, eta),
+        MotorTorqueLimit(hw),
         DriveTorqueLimit(hw),
-        VoltageLimit(hw, eta),
+        VoltageLimit(hw),
     )

@@ -33,7 +33,7 @@ from ..errors import HardwareLimitExceeded, ModelError
 from ..hardware import JointHardware, apply_hardware
 from ..validate.reference import DEFAULT_MAX_WINDING_C
 from ..validators import check_finite, check_positive
-from .envelope import drive_efficiency, motor_torque_at
+from .envelope import motor_torque_at
 
 __all__ = ["ThermalCycle", "motor_torque_trace", "sustained_cycle", "thermal_cycle"]
 
@@ -128,11 +128,10 @@ def motor_torque_trace(
     hold_act = inverse_dynamics(arm_hw, q_end, zero, zero, coordinates="actuator")
     tau_m = np.empty_like(tau)
     hold = np.empty(arm.n_joints)
-    eta = drive_efficiency(hw)
     for k, h in enumerate(hw):
         w = h.drive.input_speed(phid[:, k])
-        tau_m[:, k] = motor_torque_at(h, tau[:, k], w, eta[k])
-        hold[k] = float(motor_torque_at(h, hold_act[k], 0.0, eta[k]))  # at rest: tau / N
+        tau_m[:, k] = motor_torque_at(h, tau[:, k], w)
+        hold[k] = float(motor_torque_at(h, hold_act[k], 0.0))  # at rest: tau / N
     return tau_m, hold
 
 

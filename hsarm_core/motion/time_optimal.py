@@ -41,6 +41,7 @@ __all__ = [
     "DYNAMICS",
     "MAX_ROUNDS",
     "PreparedPath",
+    "path_grid",
     "prepare_path",
     "time_optimal",
 ]
@@ -415,6 +416,55 @@ def time_optimal(
     )
 
 
+#: Weight of the path's turning in the grid spacing (0: a uniform grid).
+GRID_GRADING = 1.0
+#: Floor of ``|p'|``, against its largest value, in the turning rates.
+GRID_FLOOR = 0.02
+#: Samples per grid point of the path for placing the grid.
+GRID_SAMPLES = 8
+
+
+def _turning(values: np.ndarray) -> np.ndarray:
+    mean = float(np.mean(values))
+    return values / mean if mean > 0 and np.isfinite(mean) else np.zeros_like(values)
+
+
+def path_grid(path: Any, n_grid: int, n: int) -> np.ndarray:
+    """The grid of ``s``: ``n_grid`` points, denser where the path turns.
+
+    The limits' curves in ``(s, s_dot^2)`` change fastest where the path's derivatives
+    do: at a clamped end (``p' -> 0``: the speed limits ``v^2 / p'^2`` rise steeply)
+    and where the curvature changes (a blend arc meeting a line). With a constant
+    ``s_ddot`` per segment held at both of its ends, such stretches cost most on a
+    uniform grid. The grid equidistributes
+
+        ``1 + GRID_GRADING (k2 / mean(k2) + k3 / mean(k3))``,
+        ``k2 = |p2| / |p1|``, ``k3 = sqrt(|p3| / |p1|)``
+
+    with ``p1, p2, p3`` the path's first three ``s``-derivatives (``|p1|`` floored at
+    ``GRID_FLOOR`` of its largest value; ``k3`` left out for a path without a third
+    derivative), sampled at ``GRID_SAMPLES`` per grid point. A straight joint line gets
+    the uniform grid. The limits hold between the grid points whatever the grid (the
+    check at ``CHECK_DENSITY`` per segment).
+    """
+    m = GRID_SAMPLES * (n_grid - 1) + 1
+    u = np.linspace(0.0, 1.0, m)
+    d1 = np.linalg.norm(np.asarray(path(u, 1), dtype=float).reshape(m, n), axis=1)
+    d2 = np.linalg.norm(np.asarray(path(u, 2), dtype=float).reshape(m, n), axis=1)
+    den = np.maximum(d1, max(GRID_FLOOR * float(d1.max()), 1e-300))
+    density = 1.0 + GRID_GRADING * _turning(d2 / den)
+    try:
+        d3 = np.linalg.norm(np.asarray(path(u, 3), dtype=float).reshape(m, n), axis=1)
+    except (TypeError, ValueError, IndexError):
+        d3 = None
+    if d3 is not None and np.all(np.isfinite(d3)):
+        density = density + GRID_GRADING * _turning(np.sqrt(d3 / den))
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (density[1:] + density[:-1]) * np.diff(u))])
+    s = np.interp(np.linspace(0.0, cum[-1], n_grid), cum, u)
+    s[0], s[-1] = 0.0, 1.0
+    return s
+
+
 def _check_grid(n_grid: Any) -> int:
     if isinstance(n_grid, bool) or not isinstance(n_grid, int | np.integer) or n_grid < 2:
         raise ModelError(f"n_grid: expected an integer >= 2, got {n_grid!r}")
@@ -563,7 +613,7 @@ def _prepare(
     if dynamics not in DYNAMICS:
         choices = ", ".join(repr(d) for d in DYNAMICS)
         raise ModelError(f"dynamics: expected one of {choices}, got {dynamics!r}")
-    s = np.linspace(0.0, 1.0, n_grid)
+    s = path_grid(path, n_grid, n)
     delta = np.diff(s)
     N = delta.size
     grid_path = sample_path(arm, path, s, coordinates)
