@@ -243,6 +243,30 @@ def main(argv: list[str] | None = None) -> int:
             f" ({ok} the target < {1e3 * TARGET_CYCLE:g} ms), cycle time {c.cycle_time:.4f} s,"
             f" solves {[leg.rounds for leg in c.legs]}"
         )
+    # The co-design's use: the geometry and link dynamics prepared once
+    # (prepare_standard_cycle), each hardware set timed by PreparedCycle.time.
+    from hsarm_core.motion import prepare_standard_cycle
+
+    t_p, prep = timed(
+        lambda: prepare_standard_cycle(arm, [0.40, -0.1525, -0.10], [0, 1, 0], dynamics="compiled"),
+        R,
+    )
+    prep.time(hardware=hardware)  # the deferred link dynamics, once
+    t_r, c = timed(lambda: prep.time(hardware=hardware), R)
+    ok = "meets" if t_r <= TARGET_CYCLE else "misses"
+    print(
+        f"prepare_standard_cycle once: {1e3 * t_p:.1f} ms; PreparedCycle.time(hardware=...),"
+        f" each further timing: {1e3 * t_r:.1f} ms ({ok} the target < {1e3 * TARGET_CYCLE:g} ms),"
+        f" cycle time {c.cycle_time:.4f} s"
+    )
+    conv_c = prepare_standard_cycle(
+        arm, [0.40, -0.1525, -0.10], [0, 1, 0], dynamics="compiled", n_grid=args.fine // 2
+    ).time(hardware=hardware)
+    err_c = c.cycle_time / conv_c.cycle_time - 1
+    print(
+        f"standard cycle at 100 grid points per leg vs {args.fine // 2}: {err_c:+.2%}"
+        f" ({conv_c.cycle_time:.4f} s)"
+    )
     return 0
 
 

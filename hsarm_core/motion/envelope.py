@@ -56,7 +56,7 @@ Two terms are not linear in ``x = s_dot^2`` and are bounded soundly:
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import numpy as np
@@ -108,7 +108,7 @@ def drive_efficiency(hardware: Sequence[Any], input_speed: Any) -> np.ndarray:
     return out
 
 
-def motor_torque_at(h: Any, tau_act: Any, w: Any) -> np.ndarray:
+def motor_torque_at(h: Any, tau_act: Any, w: Any, efficiency: Any = None) -> np.ndarray:
     """Motor torque ``T_in(tau_act, w) + T_f(w)`` [N m] of one joint: the actuator torque
     through the gear at its efficiency at the speed (:func:`laws.geared_input_torque
     <hsarm_core.hardware.laws.geared_input_torque>`, :func:`drive_efficiency`) plus the
@@ -121,10 +121,12 @@ def motor_torque_at(h: Any, tau_act: Any, w: Any) -> np.ndarray:
         Actuator torque (gear output side).
     w : ndarray [rad/s]
         Motor shaft speed, the shape of ``tau_act`` (or a scalar).
+    efficiency : ndarray, optional
+        ``eta`` at ``w`` if already known (default: :func:`drive_efficiency`).
     """
     tau_act = np.asarray(tau_act, dtype=float)
     w = np.broadcast_to(np.asarray(w, dtype=float), tau_act.shape)
-    eta = drive_efficiency((h,), w[..., None])[..., 0]
+    eta = drive_efficiency((h,), w[..., None])[..., 0] if efficiency is None else efficiency
     return laws.geared_input_torque(tau_act, w, h.ratio, eta) + h.drive.friction_torque(w)
 
 
@@ -136,15 +138,18 @@ def _efficiency_line(hardware: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray]
     return e0, (e0 - drive_efficiency(hardware, w1)) / w1
 
 
-def _eta_bound(hardware: tuple[Any, ...], dphi: np.ndarray, x_cap: np.ndarray) -> np.ndarray:
-    """The least efficiency at each grid point, at its fastest allowed speed, (M, n)."""
-    sd_cap = np.sqrt(np.where(np.isfinite(x_cap), x_cap, 0.0))[:, None]
-    w = np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(hardware)], 1) * sd_cap
+def _eta_bound(
+    hardware: tuple[Any, ...], line: tuple[np.ndarray, np.ndarray], dphi: np.ndarray, x_cap: Any
+) -> np.ndarray:
+    """The least efficiency at each grid point over the speeds allowed there, (M, n)."""
+    e0, sigma = line
+    finite = np.isfinite(x_cap)[:, None]
+    sd_cap = np.sqrt(np.where(finite[:, 0], x_cap, 0.0))[:, None]
+    w = np.abs(np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(hardware)], 1)) * sd_cap
     w_max = np.array([h.drive.max_input_speed for h in hardware])
-    w = np.where(np.isfinite(x_cap)[:, None], np.abs(w), w_max)
+    w = np.minimum(np.where(finite, w, w_max), w_max)
     # linear in the speed: its least value on [0, w] is at one of the two ends
-    at_rest = drive_efficiency(hardware, np.zeros(len(hardware)))
-    return np.minimum(drive_efficiency(hardware, np.minimum(w, w_max)), at_rest)
+    return e0 - np.maximum(sigma, 0.0) * w
 
 
 def _actuator(tau: np.ndarray, P: np.ndarray) -> np.ndarray:
@@ -221,6 +226,10 @@ class MotorTorqueLimit:
     needs_torque: ClassVar[bool] = True
     needs_linearisation: ClassVar[bool] = True
     speed_only: ClassVar[bool] = False
+    _line: tuple[np.ndarray, np.ndarray] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_line", _efficiency_line(tuple(self.hardware)))
 
     @property
     def limit(self) -> np.ndarray:
@@ -236,7 +245,7 @@ class MotorTorqueLimit:
         P, dphi = terms.actuator_matrix, terms.path.dphi
         hw = self.hardware
         N = np.array([h.ratio for h in hw])
-        e0, sigma = _efficiency_line(hw)
+        e0, sigma = self._line
         k = 1.0 / (N * e0)
         a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
         f = np.stack([_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(hw)], 1)
@@ -246,26 +255,31 @@ class MotorTorqueLimit:
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
         up = _sqrt_pieces(sigma / e0 * speed * (T - f_hi), xr, xc)
         dn = _sqrt_pieces(sigma / e0 * speed * (T + f_lo), xr, xc)
-        lim = np.broadcast_to(T, a.shape)
         n = a.shape[1]
+        alpha, beta = [a, -a], [b + up[0], -b + dn[0]]
+        fixed = [-c - f_hi - up[1], c + f_lo - dn[1]]
+        if np.any(sigma < 0):  # an efficiency rising with speed: the chords' second piece
+            alpha += [a, -a]
+            beta += [b + up[2], -b + dn[2]]
+            fixed += [-c - f_hi - up[3], c + f_lo - dn[3]]
         return Rows(
-            alpha=np.concatenate([a, a, -a, -a], axis=1),
-            beta=np.concatenate([b + up[0], b + up[2], -b + dn[0], -b + dn[2]], axis=1),
-            fixed=np.concatenate(
-                [-c - f_hi - up[1], -c - f_hi - up[3], c + f_lo - dn[1], c + f_lo - dn[3]], axis=1
-            ),
-            limit=np.concatenate([lim] * 4, axis=1),
-            joint=np.tile(np.arange(n), 4),
+            alpha=np.concatenate(alpha, axis=1),
+            beta=np.concatenate(beta, axis=1),
+            fixed=np.concatenate(fixed, axis=1),
+            limit=np.concatenate([np.broadcast_to(T, a.shape)] * len(alpha), axis=1),
+            joint=np.tile(np.arange(n), len(alpha)),
             name=self.name,
         )
 
     def motor_torque(self, state: State) -> np.ndarray:
         """``tau_m`` [N m], shape (M, n), with the friction at the actual speed."""
         tau = _actuator(state.torque, state.actuator_matrix)
+        e0, sigma = self._line
         out = np.empty_like(tau)
         for k, h in enumerate(self.hardware):
             w = _speed(h, state.path.dphi[:, k], state.sd[:, 0])
-            out[:, k] = motor_torque_at(h, tau[:, k], w)
+            eta = e0[k] - sigma[k] * np.abs(w)  # the law, linear in the speed
+            out[:, k] = motor_torque_at(h, tau[:, k], w, eta)
         return out
 
     def ratio(self, state: State) -> np.ndarray:
@@ -342,6 +356,10 @@ class VoltageLimit:
     needs_torque: ClassVar[bool] = True
     needs_linearisation: ClassVar[bool] = True
     speed_only: ClassVar[bool] = False
+    _current: MotorTorqueLimit = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_current", MotorTorqueLimit(tuple(self.hardware)))
 
     @property
     def limit(self) -> np.ndarray:
@@ -366,7 +384,7 @@ class VoltageLimit:
             raise ValueError("VoltageLimit.rows: needs a Linearisation (the sqrt(x) term)")
         P, dphi = terms.actuator_matrix, terms.path.dphi
         N = np.array([h.ratio for h in self.hardware])
-        eta = _eta_bound(self.hardware, dphi, lin.x_cap)
+        eta = _eta_bound(self.hardware, self._current._line, dphi, lin.x_cap)
         rc, off, ke = self._coefficients()
         f = np.stack(
             [_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(self.hardware)], 1
@@ -398,7 +416,7 @@ class VoltageLimit:
         )
 
     def ratio(self, state: State) -> np.ndarray:
-        tau_m = MotorTorqueLimit(self.hardware).motor_torque(state)
+        tau_m = self._current.motor_torque(state)
         out = np.empty_like(tau_m)
         for j, h in enumerate(self.hardware):
             w = _speed(h, state.path.dphi[:, j], state.sd[:, 0])
