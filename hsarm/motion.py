@@ -18,7 +18,13 @@ from hsarm_core.errors import HardwareLimitExceeded, ModelError
 
 from .study import MotionSpec
 
-__all__ = ["MOTION_METADATA", "TRACE_PERIOD", "cycle_summary"]
+__all__ = [
+    "MOTION_METADATA",
+    "THERMAL_TRACE_POINTS",
+    "THERMAL_TRACE_TAUS",
+    "TRACE_PERIOD",
+    "cycle_summary",
+]
 
 #: Sample period of the cycle's trace and its thermal check [s].
 TRACE_PERIOD = 1e-3
@@ -41,6 +47,16 @@ MOTION_METADATA: dict[str, dict[str, str]] = {
         "limits the sustained rate",
     },
     "limit_shares": {"unit": "-", "label": "fraction of the moving time each limit is active"},
+    "speed_limits_rad_s": {
+        "unit": "rad/s",
+        "label": "per joint, actuator speed: the motor's and the gear's maximum input speed "
+        "over the ratio (and Table 6.1's joint speeds with joint_limits: table)",
+    },
+    "thermal_trace": {
+        "unit": "s, deg C",
+        "label": "winding temperature over the cycle repeated from ambient (the per-cycle "
+        "mean copper loss through each motor's thermal network)",
+    },
 }
 
 
@@ -71,7 +87,7 @@ def _thermal(cycle: Any) -> dict[str, Any]:
 
 def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str, Any]:
     """The cycle timed on ``arm`` with ``hardware``: the numbers of the ``motion`` block."""
-    from hsarm_core.motion import standard_cycle, sustained_cycle, thermal_cycle
+    from hsarm_core.motion import prepare_standard_cycle, sustained_cycle, thermal_cycle
 
     c = spec.cycle
     assert c is not None
@@ -80,17 +96,15 @@ def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str
         if spec.joint_limits == "table"
         else {}
     )
-    timing = standard_cycle(
+    prep = prepare_standard_cycle(
         arm,
         c.start_m,
         c.direction,
-        hardware=hardware,
         payload_kg=c.payload_kg,
         corner_radius=1e-3 * c.corner_radius_mm,
-        dwell=c.dwell_s,
         n_grid=spec.n_grid,
-        **limits,
     )
+    timing = prep.time(hardware=hardware, dwell=c.dwell_s, **limits)
     limiting: list[dict[str, Any]] = [
         {
             "phase": "move",
@@ -144,26 +158,102 @@ def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str
             note = "fails at once" if sustained.dwell == 0 and not sustained.sustainable else ""
             limiting.append({"phase": "sustained", "constraint": name, "note": note})
     out["limiting"] = limiting
+    out["speed_limits_rad_s"] = {
+        "motor_speed": [h.motor.max_speed / h.ratio for h in hardware],
+        "drive_input_speed": [h.drive.max_input_speed / h.ratio for h in hardware],
+        **({"table": arm.max_velocity.tolist()} if limits else {}),
+    }
+    extra = out["sustained_dwell_s"] or 0.0
+    out["thermal_trace"] = _thermal_trace(timing, hardware, extra, c.ambient_c)
     out["_timing"] = timing
+    out["_curves"] = [leg.limit_curves(hardware=hardware, **limits) for leg in prep.legs]
     return out
 
 
-def _trace(timing: Any, hardware: tuple[Any, ...]) -> pd.DataFrame:
-    """The cycle sampled every :data:`TRACE_PERIOD`: joints, tool point, motor torques."""
+#: Points of the winding-temperature trace over repeated cycles (summary.json).
+THERMAL_TRACE_POINTS = 200
+#: The trace runs this many of the motors' longest thermal time constants.
+THERMAL_TRACE_TAUS = 4.0
+
+
+def _thermal_trace(
+    timing: Any, hardware: tuple[Any, ...], extra_dwell: float, ambient_c: float
+) -> dict[str, Any]:
+    """Winding temperature over the cycle repeated from cold (ambient), per joint.
+
+    Each cycle's copper loss is held at its mean over the cycle (the thermal time
+    constants are far longer than a cycle), run through each motor's own thermal network
+    (:meth:`ServoMotor.winding_temperature_rise`); the peak of the periodic steady state
+    with the ripple inside a cycle is the ``thermal`` block's.
+    """
+    from hsarm_core.motion import motor_torque_trace
+
+    move, hold = motor_torque_trace(timing.arm, timing.trajectory, hardware, TRACE_PERIOD)
+    n_move, n_dwell = move.shape[0], round(extra_dwell / TRACE_PERIOD)
+    period = (n_move + n_dwell) * TRACE_PERIOD
+    taus = [h.motor.thermal_time_constant for h in hardware]
+    taus += [h.motor.thermal_time_constant_winding or 0.0 for h in hardware]
+    n_cycles = max(1, int(np.ceil(THERMAL_TRACE_TAUS * max(taus) / period)))
+    k = np.unique(np.linspace(0, n_cycles - 1, THERMAL_TRACE_POINTS).round().astype(int))
+    winding = []
+    for j, h in enumerate(hardware):
+        m = h.motor
+        p_mean = (np.sum(m.copper_loss(move[:, j])) + n_dwell * m.copper_loss(hold[j])) / (
+            n_move + n_dwell
+        )
+        rise = m.winding_temperature_rise(np.full(n_cycles, float(p_mean)), period)
+        winding.append((ambient_c + rise[k]).tolist())
+    return {
+        "period_s": period,
+        "cycle": "sustained" if n_dwell else "as timed",
+        "t_s": ((k + 1) * period).tolist(),
+        "winding_c": winding,
+        "ambient_c": ambient_c,
+        "note": "per-cycle mean copper loss held over each cycle, from ambient",
+    }
+
+
+def _trace(
+    timing: Any, hardware: tuple[Any, ...], curves: list[dict[str, np.ndarray]]
+) -> pd.DataFrame:
+    """The cycle sampled every :data:`TRACE_PERIOD`: joints, actuator speeds, tool point,
+    motor torques, and along each leg the path parameter ``s``, ``s_dot``, the active
+    limit and each limit's largest ``s_dot`` there (``sd_max_<limit>``)."""
     from hsarm_core.motion import motor_torque_trace
 
     traj = timing.trajectory
-    tau_m, _ = motor_torque_trace(timing.arm, traj, hardware, TRACE_PERIOD)
+    arm = timing.arm
+    tau_m, _ = motor_torque_trace(arm, traj, hardware, TRACE_PERIOD)
     t = TRACE_PERIOD * np.arange(tau_m.shape[0])
     q, qd, _ = traj.evaluate(t)
-    tool = hc.forward_kinematics(timing.arm, q)[:, :3, 3]
+    phid = hc.joint_to_actuator(arm, qd) - hc.joint_to_actuator(arm, np.zeros(arm.n_joints))
+    tool = hc.forward_kinematics(arm, q)[:, :3, 3]
     cols: dict[str, Any] = {"t_s": t}
     for k, axis in enumerate("xyz"):
         cols[f"tool_{axis}_m"] = tool[:, k]
     for j in range(q.shape[1]):
         cols[f"q{j + 1}_rad"] = q[:, j]
         cols[f"qd{j + 1}_rad_s"] = qd[:, j]
+        cols[f"phid{j + 1}_rad_s"] = phid[:, j]
         cols[f"tau_m{j + 1}_Nm"] = tau_m[:, j]
+    leg_col = np.full(t.size, "dwell", dtype=object)
+    s_col, sd_col = np.full(t.size, np.nan), np.full(t.size, np.nan)
+    active = np.full(t.size, "", dtype=object)
+    names = sorted({name for c in curves for name in c})
+    sd_max = {name: np.full(t.size, np.nan) for name in names}
+    t0, half = 0.0, len(timing.legs) // 2
+    for k, (name, leg, curve) in enumerate(zip(timing.leg_names, timing.legs, curves)):
+        sel = (t >= t0) & (t <= t0 + leg.duration)
+        s, sd, _ = leg.parameter(t[sel] - t0)
+        leg_col[sel], s_col[sel], sd_col[sel] = name, s, sd
+        seg = np.clip(np.searchsorted(leg.grid, s, side="right") - 1, 0, len(leg.active) - 1)
+        active[sel] = np.asarray(leg.active, dtype=object)[seg]
+        for limit, values in curve.items():
+            sd_max[limit][sel] = np.interp(s, leg.grid, values)
+        t0 += leg.duration + (timing.dwell if k + 1 in (half, len(timing.legs)) else 0.0)
+    cols |= {"leg": leg_col, "s": s_col, "sd_1_s": sd_col, "active": active}
+    for limit in names:
+        cols[f"sd_max_{limit}_1_s"] = sd_max[limit]
     return pd.DataFrame(cols)
 
 
@@ -209,6 +299,7 @@ def cycle_summary(
     except ModelError as exc:
         return block | {"error": str(exc)}, None
     timing = timed.pop("_timing")
+    curves = timed.pop("_curves")
     block["cycle"]["corners_m"] = timing.corners.tolist()
     block |= timed
     others: dict[str, Any] = {}
@@ -219,6 +310,7 @@ def cycle_summary(
             others[name] = {"error": str(exc)}
             continue
         alt.pop("_timing")
+        alt.pop("_curves")
         others[name] = {"error": None} | alt
     block["hardware_alternatives"] = others
-    return block, _trace(timing, hardware)
+    return block, _trace(timing, hardware, curves)

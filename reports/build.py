@@ -34,6 +34,7 @@ from .sections_design import (
     pareto_section,
     power_section,
 )
+from .sections_motion import motion_section
 from .sections_references import references_section
 from .sections_results import appendix_section, diagnostics_section, findings_section
 from .sections_study import comparison_section, study_section
@@ -56,6 +57,7 @@ SECTIONS: tuple[tuple[str, str], ...] = (
     ("pareto", "Pareto fronts"),
     ("design", "The chosen design"),
     ("validation", "Validation"),
+    ("motion", "Time-optimal motion: the standard cycle"),
     ("diagnostics", "Solver diagnostics"),
     ("findings", "Findings beyond the source"),
     ("provenance", "Provenance"),
@@ -72,6 +74,7 @@ _BUILDERS: tuple[Callable[..., None], ...] = (
     pareto_section,
     design_section,
     validation_section,
+    motion_section,
     diagnostics_section,
     findings_section,
 )

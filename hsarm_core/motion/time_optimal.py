@@ -557,6 +557,66 @@ class PreparedPath:
         """
         return _time(self, velocity, acceleration, torque, hardware, sd_start, sd_end)
 
+    def limit_curves(
+        self,
+        *,
+        velocity: Any = None,
+        acceleration: Any = None,
+        torque: Any = None,
+        hardware: Sequence[JointHardware] | None = None,
+    ) -> dict[str, np.ndarray]:
+        """Each limit's largest ``s_dot`` at each grid point, alone [1/s].
+
+        The maximum-velocity curve of [pham2018]_ per constraint family
+        (``"velocity"``, ``"motor_current"``, ``"voltage"``, ...; over its joints): the
+        largest ``s_dot`` at which some ``s_ddot`` meets all of the family's rows at that
+        grid point. A ``sqrt(x)`` term (back EMF, the efficiency's speed law) is
+        linearised at the last estimate, six times from the speed cap (each a
+        conservative bound, rising to the curve). ``inf`` where the family does not
+        bound the speed. The parameters are :meth:`time_optimal`'s.
+
+        Returns
+        -------
+        dict of str to ndarray, shape (n_grid,)
+        """
+        return _limit_curves(self, velocity, acceleration, torque, hardware)
+
+
+def _limit_curves(
+    prep: PreparedPath,
+    velocity: Any,
+    acceleration: Any,
+    torque: Any,
+    hardware: Sequence[JointHardware] | None,
+    iterations: int = 6,
+) -> dict[str, np.ndarray]:
+    """:meth:`PreparedPath.limit_curves`."""
+    from .reachability import _admissible, _u_bounds
+
+    arm = prep.arm
+    constraints, D = _constraints(arm, velocity, acceleration, torque, hardware, prep.coordinates)
+    needs_torque = any(c.needs_torque for c in constraints)
+    terms = prep._terms("grid", D) if needs_torque else (None,) * 3
+    grid = GridTerms(prep._grid_path, *terms, arm.actuator_matrix)
+    linear = [c for c in constraints if not c.needs_linearisation]
+    fixed = {id(c): c.rows(grid, None) for c in linear}
+    x_cap = _x_cap([fixed[id(c)] for c in linear if c.speed_only])
+
+    def highest(r: Rows) -> np.ndarray:
+        _, hi = _admissible(*_u_bounds(r.alpha, r.beta, r.fixed + r.limit))
+        return np.where(np.isfinite(hi), np.maximum(hi, 0.0), np.inf)
+
+    out: dict[str, np.ndarray] = {}
+    for c in constraints:
+        if not c.needs_linearisation:
+            x = highest(fixed[id(c)])
+        else:  # tangents at the last estimate: each a lower bound, rising to the curve
+            x = x_cap.copy()
+            for _ in range(iterations):
+                x = np.minimum(highest(c.rows(grid, Linearisation(x, x_cap))), x_cap)
+        out[c.name] = np.minimum(out.get(c.name, np.inf), np.sqrt(x))
+    return out
+
 
 def prepare_path(
     arm: Arm,
