@@ -67,6 +67,12 @@ def copy_of(tmp_path):
     return make
 
 
+def _shown(summary: dict) -> list[tuple[str, str]]:
+    """The sections a report of ``summary`` has: every one but the motion section, which
+    only a summary with a ``motion`` block gets."""
+    return [sec for sec in SECTIONS if sec[0] != "motion" or summary.get("motion")]
+
+
 def _summary(folder: Path) -> dict:
     return json.loads((folder / "summary.json").read_text())
 
@@ -83,7 +89,7 @@ def test_pdf_has_the_section_headings_in_order(full):
     text = " ".join(pages)
     assert len(pages) >= 10
     pos = -1
-    for n, (_, title) in enumerate(SECTIONS, start=1):
+    for n, (_, title) in enumerate(_shown(_summary(full)), start=1):
         heading = f"{n} {title}"
         # the contents list on page 1 names every heading; the body has it again later
         body = " ".join(pages[1:])
@@ -186,7 +192,7 @@ def test_html_has_no_broken_references(full):
             assert v.startswith(("http://", "https://")), (
                 f"<{tag} {attr}={v!r}>: not self-contained"
             )
-    for sid, _ in SECTIONS:
+    for sid, _ in _shown(_summary(full)):
         assert sid in p.ids
     assert "url(" not in text.split("</style>")[0].split("<style>")[1]  # no external CSS resources
 
@@ -264,7 +270,7 @@ def test_absent_data_is_said_in_one_line(bare):
     assert "The study computed no Pareto fronts (summary.json pareto is empty)." in text
     pages = " ".join(_pdf_text(bare / "report.pdf"))
     assert "Validation: not run" in pages
-    for n, (_, title) in enumerate(SECTIONS, start=1):
+    for n, (_, title) in enumerate(_shown(s), start=1):
         assert f"{n} {title}" in pages
 
 
@@ -406,8 +412,9 @@ def test_a_minimal_summary_still_gives_every_section(tmp_path):
     (tmp_path / "summary.json").write_text(json.dumps(summary))
     (path,) = build_report(tmp_path, pdf=False)
     text = path.read_text()
-    for n, (sid, title) in enumerate(SECTIONS, start=1):
+    for n, (sid, title) in enumerate(_shown(summary), start=1):
         assert f'id="{sid}"' in text and f"{n} {title}" in text
+    assert 'id="motion"' not in text  # no motion block: no motion section, no error
     notes = [line for line in text.splitlines() if 'class="note"' in line]
     assert len(notes) >= 8
     assert all(line.strip().endswith("</p>") for line in notes)  # one line each
@@ -687,3 +694,39 @@ def test_the_pdf_copy_leaves_out_only_the_rows_print_hides():
         '<tr class="screen-only"><td>c</td></tr></table>'
     )
     assert print_html(text) == '<table><tr class="pass"><td>b</td></tr></table>'
+
+
+def test_the_motion_section_appears_with_a_motion_block(tmp_path):
+    """A summary with a real ``motion`` block (the standard cycle timed by the motion
+    phase's own code on the thesis arm and hardware) gets the motion section, after
+    validation, with its figures and the cycle-time table; numbers from the summary."""
+    from hsarm.motion import cycle_summary
+    from hsarm.resolve import prepare_study
+    from hsarm.study import CycleSpec, MotionSpec
+    from hsarm_core import load_arm
+
+    hardware = prepare_study(Path(__file__).parents[1] / "studies" / "thesis.yaml").hardware
+    spec = MotionSpec(
+        cycle=CycleSpec(start_m=(0.40, -0.1525, -0.10), direction=(0.0, 1.0, 0.0)), n_grid=30
+    )
+    block, trace = cycle_summary(load_arm("thesis"), hardware, spec)
+    assert block["error"] is None and trace is not None
+    (tmp_path / "tables").mkdir()
+    trace.to_csv(tmp_path / "tables" / "motion_cycle.csv", index=False)
+    summary = {
+        "study": {"name": "tiny"},
+        "selected": "a",
+        "selection": {},
+        "mechanisms": {"a": {"success": True, "objectives": {"decoupling_max": 0.1}}},
+        "motion": block | {"table": "motion_cycle.csv"},
+    }
+    (tmp_path / "summary.json").write_text(json.dumps(summary))
+    (path,) = build_report(tmp_path, pdf=False)
+    text = path.read_text()
+    for n, (sid, title) in enumerate(_shown(summary), start=1):
+        assert f'id="{sid}"' in text and f"{n} {title}" in text
+    section = text[text.index('id="motion"') : text.index('id="diagnostics"')]
+    assert section.count("<img") == 4  # tool path, speeds, path speed, winding temperature
+    assert fmt(block["cycle_time_s"]) in section
+    assert fmt(block["sustained_cycle_time_s"]) in section
+    assert "Table 6.1" in section and "motor_current" in section
