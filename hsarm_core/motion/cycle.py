@@ -485,9 +485,9 @@ def standard_cycle(
     -----
     The arcs' curvature jumps where they meet the lines; the spline through the IK
     samples rounds that off over a sample or two, so the cycle time depends on
-    ``n_ik`` by about 1-2 % (the thesis arm and hardware, 1000 grid points: 0.539 s at
-    101 samples, 0.548 s at 201, 0.545 s at 401); the grid adds its own +2-3 % at 100
-    points (0.562 s at 201 samples).
+    ``n_ik`` by about 1-2 % (the thesis arm and hardware, 1000 grid points: 0.639 s at
+    101 samples, 0.650 s at 201, 0.647 s at 401); the grid adds its own +0.6-0.7 % at
+    100 points (0.654 s at 201 samples).
 
     Examples
     --------

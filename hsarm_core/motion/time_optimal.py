@@ -386,8 +386,11 @@ def time_optimal(
     -----
     Holding every limit over each whole segment with a constant ``s_ddot`` is
     conservative: the duration converges from above, about first order in the grid
-    spacing (on issue 12's anchor path, Table 6.1 limits and constant torque bounds:
-    +2.3 % at 100 grid points, +0.2 % at 1000, against 4000). TOPP-RA's default
+    spacing, and the error gathers where the limits' curves change fastest (a clamped
+    spline's ends, where ``p' -> 0``; a blend arc meeting a line). The grid is
+    therefore graded by the path's turning (:func:`path_grid`): on issue 12's anchor
+    path (Table 6.1 limits, constant torque bounds) +0.55 % at 100 grid points, +0.02 %
+    at 1000, against 4000 (a uniform grid: +2.3 % and +0.2 %). TOPP-RA's default
     collocation is faster on a coarse grid only by overstepping its limits between the
     grid points (by 37 % in torque on that path at 100 points, 35 % at 1000).
     If ``MAX_ROUNDS`` solves do not settle, the result says so (``converged=False``,
