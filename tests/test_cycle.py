@@ -4,6 +4,7 @@ time-optimally then validated in closed loop."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -279,3 +280,37 @@ def test_the_envelope_alone_bounds_a_move(thesis_arm, hardware):
         "motor_speed",
         "amplifier_current",
     }
+
+
+def test_a_prepared_cycle_retimes_any_hardware_as_a_fresh_timing(thesis_arm, hardware):
+    """PreparedCycle.time gives standard_cycle's result, and with other hardware (a rotor
+    ten times heavier on joint 1) its motor torques, recomputed by inverse dynamics on
+    the arm carrying that hardware, stay within the current limit and reach it."""
+    from hsarm_core.motion import motor_torque_at, prepare_standard_cycle
+
+    prep = prepare_standard_cycle(thesis_arm, START, ACROSS_Y, n_grid=60)
+    fresh = standard_cycle(thesis_arm, START, ACROSS_Y, hardware=hardware, n_grid=60)
+    again = prep.time(hardware=hardware)
+    assert again.cycle_time == pytest.approx(fresh.cycle_time, rel=1e-12)
+    motor = dataclasses.replace(
+        hardware[0].motor, rotor_inertia=10 * hardware[0].motor.rotor_inertia
+    )
+    heavy = (dataclasses.replace(hardware[0], motor=motor), *hardware[1:])
+    slow = prep.time(hardware=heavy)
+    assert slow.cycle_time > again.cycle_time * 1.01  # the rotor's inertia counts
+    assert slow.cycle_time == pytest.approx(
+        standard_cycle(thesis_arm, START, ACROSS_Y, hardware=heavy, n_grid=60).cycle_time,
+        rel=1e-12,
+    )
+    leg = slow.legs[0]
+    t = np.linspace(0.0, leg.duration, 20 * 60 + 1)
+    q, qd, qdd = leg.evaluate(t)
+    arm_hw = hc.hardware.apply_hardware(slow.arm, heavy)
+    tau = hc.inverse_dynamics(arm_hw, q, qd, qdd, coordinates="actuator")
+    phid = hc.joint_to_actuator(thesis_arm, qd) - hc.joint_to_actuator(thesis_arm, 0 * qd[0])
+    ratio = max(
+        float(np.max(np.abs(motor_torque_at(h, tau[:, k], h.ratio * phid[:, k]))))
+        / h.motor_torque_limit
+        for k, h in enumerate(heavy)
+    )
+    assert 0.999 < ratio <= 1 + 1e-6
