@@ -15,6 +15,11 @@ gamma`` (the limits at ``s_i`` and, written in ``(u_i, x_i)``, at ``s_{i+1}``).
 2. The **greedy forward pass**: from ``x_0``, ``u_i`` is the largest admissible value
    that stays in ``K_{i+1}``; this is time-optimal for the discretised problem
    ([pham2018]_, Theorem 1).
+
+Both passes are one loop over the segments and their rows, compiled by Numba
+(``cache=True``: compiled once per machine; the first call in a process loads it).
+:func:`_u_bounds` and :func:`_admissible` are the same elimination vectorised with
+NumPy, for the maximum-velocity curves (:meth:`PreparedPath.limit_curves`).
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 __all__ = ["Reachability", "Unreachable", "solve_reachability"]
 
@@ -158,104 +164,141 @@ def solve_reachability(
         ``x_start`` lies outside ``K_0``.
     """
     N = delta.size
-    p_up, q_up, p_lo, q_lo, x_lo, x_hi = _u_bounds(alpha, beta, gamma)
-    a_lo, a_hi = _admissible(p_up, q_up, p_lo, q_lo, x_lo, x_hi)
-    two_d = 2.0 * delta[:, None]
-    # x + 2d (p x + q) <= hi (lower lines), >= lo (upper lines): D x <= / >= rhs - E,
-    # so each row bounds x_i by t = hi Ah + lo Al - B (Ah or Al = 1 / D, B = E / D).
-    D_lo, D_up = 1.0 + two_d * p_lo, 1.0 + two_d * p_up
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv_lo = 1.0 / np.where(D_lo != 0, D_lo, 1.0)
-        inv_up = 1.0 / np.where(D_up != 0, D_up, 1.0)
-        B_lo, B_up = two_d * q_lo * inv_lo, two_d * q_up * inv_up
-    zl, zu = np.zeros_like(inv_lo), np.zeros_like(inv_up)
-    Ah = np.concatenate([inv_lo, zu], axis=1)
-    Al = np.concatenate([zl, inv_up], axis=1)
-    Bc = np.concatenate([B_lo, B_up], axis=1)
-    gives_ub = np.concatenate([D_lo > 0, D_up < 0], axis=1)
-    gives_lb = np.concatenate([D_lo < 0, D_up > 0], axis=1)
-    # Rows that cannot bind for any K_{i+1} in {0 <= lo <= hi <= a_hi_{i+1}} are dropped.
-    H = np.append(a_hi[1:], x_end)
-    H = np.where(np.isfinite(H), H, 1e300)[:, None]
-    with np.errstate(invalid="ignore", over="ignore"):
-        at = [-Bc, H * Ah - Bc, H * (Ah + Al) - Bc]
-        idle_ub = np.logical_and.reduce([t >= a_hi[:, None] for t in at])
-        idle_lb = np.logical_and.reduce([t <= a_lo[:, None] for t in at])
-        idle_ub |= _dominated([np.where(gives_ub, t, np.inf) for t in at])
-        idle_lb |= _dominated([np.where(gives_lb, -t, np.inf) for t in at])
-    ub_rows = _row_lists(gives_ub & ~idle_ub, Ah, Al, Bc)
-    lb_rows = _row_lists(gives_lb & ~idle_lb, Ah, Al, Bc)
-    K = np.empty((N + 1, 2))
     if x_end > x_end_cap * (1 + _TOL) + _TOL:
         raise Unreachable(N, f"the end speed needs s_dot^2 = {x_end:.6g} > {x_end_cap:.6g}")
-    K[N] = (x_end, x_end)
-    lo, hi = x_end, x_end
-    a_lo_l, a_hi_l = a_lo.tolist(), a_hi.tolist()
-    for i in range(N - 1, -1, -1):
-        ub = a_hi_l[i]
-        for ah, al, b in ub_rows[i]:
-            t = hi * ah + lo * al - b
-            if t < ub:
-                ub = t
-        lb = a_lo_l[i]
-        for ah, al, b in lb_rows[i]:
-            t = hi * ah + lo * al - b
-            if t > lb:
-                lb = t
-        if not ub >= lb - _TOL * (1.0 + abs(ub)):
-            raise Unreachable(i, "no admissible s_dot^2: the limits cannot all hold here")
-        lo, hi = max(lb, 0.0), max(ub, lb, 0.0)
-        K[i] = (lo, hi)
-    lo0, hi0 = K[0]
-    if not (lo0 - _TOL * (1 + lo0) <= x_start <= hi0 * (1 + _TOL) + _TOL):
+    x, K, status = _kernel(
+        np.ascontiguousarray(alpha, dtype=float),
+        np.ascontiguousarray(beta, dtype=float),
+        np.ascontiguousarray(gamma, dtype=float),
+        np.ascontiguousarray(delta, dtype=float),
+        float(x_start),
+        float(x_end),
+        _TOL,
+    )
+    if status >= 0:
+        raise Unreachable(int(status), "no admissible s_dot^2: the limits cannot all hold here")
+    if status == -1:
+        lo0, hi0 = K[0]
         raise Unreachable(
             -1, f"s_dot(0)^2 = {x_start:.6g} is outside the reachable [{lo0:.6g}, {hi0:.6g}]"
         )
-    # Forward: u_i = min(upper lines at x_i, (hi_{i+1} - x_i) / 2d); lines above the
-    # coupling at both ends of K_i never bind.
-    reach = (K[1:, 1:2] - K[:-1]) / two_d  # coupling at x = lo_i, hi_i
-    with np.errstate(invalid="ignore"):
-        ends = [p_up * K[:-1, :1] + q_up, p_up * K[:-1, 1:] + q_up]
-        idle = (ends[0] >= reach[:, :1]) & (ends[1] >= reach[:, 1:])
-        idle |= _dominated(ends)
-    up_rows = _row_lists(~idle, p_up, q_up)
-    x = np.empty(N + 1)
-    x[0] = x_start
-    xi = float(x_start)
-    d2 = two_d[:, 0].tolist()
-    Kl = K.tolist()
-    for i in range(N):
-        lo, hi = Kl[i + 1]
-        ui = (hi - xi) / d2[i]
-        for p, q in up_rows[i]:
-            t = p * xi + q
-            if t < ui:
-                ui = t
-        xi = min(max(xi + d2[i] * ui, lo), hi)
-        x[i + 1] = xi
-    u = np.diff(x) / two_d[:, 0]
+    u = np.diff(x) / (2.0 * delta)
     return Reachability(x, u, K)
 
 
-def _dominated(values: list[np.ndarray]) -> np.ndarray:
-    """Rows that are never the minimum over the rows: at every vertex (one array each,
-    shape (N, m)) at or above one row that is the smallest at some vertex. A linear
-    function's extremes over a polytope lie at its vertices, so dropping them leaves the
-    minimum unchanged everywhere in it."""
-    cols = np.arange(values[0].shape[1])
-    drop = np.zeros(values[0].shape, dtype=bool)
-    for v in values:
-        ref = np.argmin(v, axis=1)[:, None]
-        above = np.logical_and.reduce([w >= np.take_along_axis(w, ref, axis=1) for w in values])
-        drop |= above & (cols != ref)
-    return drop
+@njit(cache=True, nogil=True)
+def _kernel(alpha, beta, gamma, delta, x_start, x_end, tol):  # pragma: no cover - compiled
+    """Backward controllable sets and greedy forward pass (see :func:`solve_reachability`).
 
-
-def _row_lists(keep: np.ndarray, *cols: np.ndarray) -> list[list[tuple[float, ...]]]:
-    """Per segment, the kept rows as tuples of plain floats (for the sequential passes)."""
-    out: list[list[tuple[float, ...]]] = [[] for _ in range(keep.shape[0])]
-    ii, jj = np.nonzero(keep)
-    values = zip(ii.tolist(), *(c[ii, jj].tolist() for c in cols))
-    for i, *v in values:
-        out[i].append(tuple(v))
-    return out
+    Returns ``(x, K, status)``: ``status`` -2 on success, ``i >= 0`` the first segment
+    (from the end) whose set is empty, -1 if ``x_start`` lies outside ``K_0``.
+    """
+    N, m = alpha.shape
+    K = np.empty((N + 1, 2))
+    x = np.empty(N + 1)
+    # per segment: the u-lines (p x + q; upper for alpha > 0, lower for alpha < 0)
+    P = np.empty((N, m))
+    Q = np.empty((N, m))
+    kind = np.zeros((N, m), np.int8)  # 1 upper, -1 lower, 0 none
+    a_lo = np.zeros(N)
+    a_hi = np.full(N, np.inf)
+    for i in range(N):
+        lo_x, hi_x = 0.0, np.inf
+        for j in range(m):
+            a, b, g = alpha[i, j], beta[i, j], gamma[i, j]
+            if abs(a) > 1e-14 * (abs(a) + abs(b) + abs(g)):
+                P[i, j] = -b / a
+                Q[i, j] = g / a
+                kind[i, j] = 1 if a > 0 else -1
+            elif b > 0:
+                hi_x = min(hi_x, g / b)
+            elif b < 0:
+                lo_x = max(lo_x, g / b)
+            elif g < 0:
+                hi_x = -np.inf
+        # Only [lo_x, hi_x] matters: a line beyond the extreme line at lo_x, or the one
+        # at hi_x, at both ends is never part of its envelope there (dropped: kind 2/-2).
+        if np.isfinite(hi_x) and hi_x >= lo_x:
+            for side in (1, -1):
+                for end in (lo_x, hi_x):
+                    ref, best = -1, np.inf
+                    for j in range(m):
+                        if kind[i, j] == side:
+                            v = side * (P[i, j] * end + Q[i, j])
+                            if v < best:
+                                ref, best = j, v
+                    if ref < 0:
+                        continue
+                    ra = side * (P[i, ref] * lo_x + Q[i, ref])
+                    rb = side * (P[i, ref] * hi_x + Q[i, ref])
+                    for j in range(m):
+                        if j != ref and kind[i, j] == side:
+                            va = side * (P[i, j] * lo_x + Q[i, j])
+                            vb = side * (P[i, j] * hi_x + Q[i, j])
+                            if va >= ra and vb >= rb:
+                                kind[i, j] = 2 * side
+        # x with a nonempty u-interval: every lower line below every upper line
+        for l in range(m):
+            if kind[i, l] != -1:
+                continue
+            for k in range(m):
+                if kind[i, k] != 1:
+                    continue
+                d = P[i, l] - P[i, k]
+                e = Q[i, k] - Q[i, l]
+                if d > 0:
+                    hi_x = min(hi_x, e / d)
+                elif d < 0:
+                    lo_x = max(lo_x, e / d)
+                elif e < 0:
+                    hi_x = -np.inf
+        a_lo[i], a_hi[i] = lo_x, hi_x
+    K[N, 0] = x_end
+    K[N, 1] = x_end
+    lo, hi = x_end, x_end
+    for i in range(N - 1, -1, -1):
+        two_d = 2.0 * delta[i]
+        ub, lb = a_hi[i], a_lo[i]
+        for j in range(m):
+            c = kind[i, j]
+            if c == 0:
+                continue
+            c = 1 if c > 0 else -1
+            D = 1.0 + two_d * P[i, j]
+            r = two_d * Q[i, j]
+            if c == -1:  # x + 2d u_lo(x) <= hi
+                if D > 0:
+                    ub = min(ub, (hi - r) / D)
+                elif D < 0:
+                    lb = max(lb, (hi - r) / D)
+                elif hi - r < 0:
+                    ub = -np.inf
+            else:  # x + 2d u_hi(x) >= lo
+                if D > 0:
+                    lb = max(lb, (lo - r) / D)
+                elif D < 0:
+                    ub = min(ub, (lo - r) / D)
+                elif lo - r > 0:
+                    ub = -np.inf
+        if not ub >= lb - tol * (1.0 + abs(ub)):
+            return x, K, i
+        lo = max(lb, 0.0)
+        hi = max(ub, lb, 0.0)
+        K[i, 0] = lo
+        K[i, 1] = hi
+    if not (K[0, 0] - tol * (1.0 + K[0, 0]) <= x_start <= K[0, 1] * (1.0 + tol) + tol):
+        return x, K, -1
+    x[0] = x_start
+    xi = x_start
+    for i in range(N):
+        two_d = 2.0 * delta[i]
+        lo, hi = K[i + 1, 0], K[i + 1, 1]
+        ui = (hi - xi) / two_d
+        for j in range(m):
+            if kind[i, j] > 0:
+                t = P[i, j] * xi + Q[i, j]
+                if t < ui:
+                    ui = t
+        xi = min(max(xi + two_d * ui, lo), hi)
+        x[i + 1] = xi
+    return x, K, -2
