@@ -227,13 +227,29 @@ class MotorTorqueLimit:
     needs_linearisation: ClassVar[bool] = True
     speed_only: ClassVar[bool] = False
     _line: tuple[np.ndarray, np.ndarray] = field(init=False, repr=False)
+    _limit: np.ndarray = field(init=False, repr=False)
+    _memo: dict[str, Any] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_line", _efficiency_line(tuple(self.hardware)))
+        object.__setattr__(self, "_limit", np.array([h.motor_torque_limit for h in self.hardware]))
+        object.__setattr__(self, "_memo", {})
 
     @property
     def limit(self) -> np.ndarray:
-        return np.array([h.motor_torque_limit for h in self.hardware])
+        return self._limit
+
+    def friction_bounds(self, dphi: np.ndarray, x_cap: np.ndarray) -> np.ndarray:
+        """:func:`_friction_bound` of every joint, (M, n); the last result kept (the
+        rows of one timing ask for the same ``dphi`` and ``x_cap`` each round)."""
+        m = self._memo
+        if m.get("f_dphi") is dphi and m.get("f_cap") is x_cap:
+            return m["f"]
+        f = np.stack(
+            [_friction_bound(h, dphi[:, j], x_cap) for j, h in enumerate(self.hardware)], 1
+        )
+        m.update(f_dphi=dphi, f_cap=x_cap, f=f)
+        return f
 
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
         # Driving, |tau / (N eta(w)) + f| <= T with eta(w) = e0 - sigma |w| and
@@ -248,7 +264,7 @@ class MotorTorqueLimit:
         e0, sigma = self._line
         k = 1.0 / (N * e0)
         a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
-        f = np.stack([_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(hw)], 1)
+        f = self.friction_bounds(dphi, lin.x_cap)
         f_hi, f_lo = np.maximum(f, 0.0), np.minimum(f, 0.0)
         T = self.limit
         speed = np.abs(np.stack([_speed(h, dphi[:, j], 1.0) for j, h in enumerate(hw)], 1))
@@ -272,7 +288,10 @@ class MotorTorqueLimit:
         )
 
     def motor_torque(self, state: State) -> np.ndarray:
-        """``tau_m`` [N m], shape (M, n), with the friction at the actual speed."""
+        """``tau_m`` [N m], shape (M, n), with the friction at the actual speed (the last
+        state's kept: the voltage asks for the same)."""
+        if self._memo.get("state") is state:
+            return self._memo["tau_m"]
         tau = _actuator(state.torque, state.actuator_matrix)
         e0, sigma = self._line
         out = np.empty_like(tau)
@@ -280,6 +299,7 @@ class MotorTorqueLimit:
             w = _speed(h, state.path.dphi[:, k], state.sd[:, 0])
             eta = e0[k] - sigma[k] * np.abs(w)  # the law, linear in the speed
             out[:, k] = motor_torque_at(h, tau[:, k], w, eta)
+        self._memo.update(state=state, tau_m=out)
         return out
 
     def ratio(self, state: State) -> np.ndarray:
@@ -356,14 +376,20 @@ class VoltageLimit:
     needs_torque: ClassVar[bool] = True
     needs_linearisation: ClassVar[bool] = True
     speed_only: ClassVar[bool] = False
-    _current: MotorTorqueLimit = field(init=False, repr=False)
+    current: MotorTorqueLimit | None = field(default=None, repr=False)
+    _coef: tuple[np.ndarray, ...] = field(init=False, repr=False)
+    _limit: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "_current", MotorTorqueLimit(tuple(self.hardware)))
+        if self.current is None:
+            object.__setattr__(self, "current", MotorTorqueLimit(tuple(self.hardware)))
+        object.__setattr__(self, "_coef", self._coefficients())
+        limit = np.array([h.amplifier.max_output_voltage for h in self.hardware])
+        object.__setattr__(self, "_limit", limit)
 
     @property
     def limit(self) -> np.ndarray:
-        return np.array([h.amplifier.max_output_voltage for h in self.hardware])
+        return self._limit
 
     def _coefficients(self) -> tuple[np.ndarray, ...]:
         """Per joint ``(R ci, R i0 + V0, Ke)``: ``V = R (ci tau_m + i0) + Ke w + V0``."""
@@ -384,11 +410,9 @@ class VoltageLimit:
             raise ValueError("VoltageLimit.rows: needs a Linearisation (the sqrt(x) term)")
         P, dphi = terms.actuator_matrix, terms.path.dphi
         N = np.array([h.ratio for h in self.hardware])
-        eta = _eta_bound(self.hardware, self._current._line, dphi, lin.x_cap)
-        rc, off, ke = self._coefficients()
-        f = np.stack(
-            [_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(self.hardware)], 1
-        )
+        eta = _eta_bound(self.hardware, self.current._line, dphi, lin.x_cap)
+        rc, off, ke = self._coef
+        f = self.current.friction_bounds(dphi, lin.x_cap)
         hi, lo = off + np.maximum(rc * f, 0.0), off + np.minimum(rc * f, 0.0)
         g = ke * np.stack([_speed(h, dphi[:, j], 1.0) for j, h in enumerate(self.hardware)], 1)
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
@@ -416,7 +440,7 @@ class VoltageLimit:
         )
 
     def ratio(self, state: State) -> np.ndarray:
-        tau_m = self._current.motor_torque(state)
+        tau_m = self.current.motor_torque(state)
         out = np.empty_like(tau_m)
         for j, h in enumerate(self.hardware):
             w = _speed(h, state.path.dphi[:, j], state.sd[:, 0])
@@ -427,10 +451,11 @@ class VoltageLimit:
 def envelope_constraints(hardware: Sequence[Any]) -> tuple[Any, ...]:
     """The full envelope of :mod:`.envelope` for one :class:`JointHardware` per joint."""
     hw = tuple(hardware)
+    current = MotorTorqueLimit(hw)
     return (
         ShaftSpeedLimit(hw, np.array([h.motor.max_speed for h in hw]), "motor_speed"),
         ShaftSpeedLimit(hw, np.array([h.drive.max_input_speed for h in hw]), "drive_input_speed"),
-        MotorTorqueLimit(hw),
+        current,
         DriveTorqueLimit(hw),
-        VoltageLimit(hw),
+        VoltageLimit(hw, current=current),
     )

@@ -118,9 +118,9 @@ def sample_path(
     P = arm.actuator_matrix
     if coordinates == "joint":
         q, dq, ddq = p, dp, ddp
-        zero = joint_to_actuator(arm, np.zeros(n))
-        dphi = joint_to_actuator(arm, dp) - zero
-        ddphi = joint_to_actuator(arm, ddp) - zero
+        # rates map by the linear part of joint_to_actuator, P^-1
+        Pi_T = joint_to_actuator(arm, np.eye(n)) - joint_to_actuator(arm, np.zeros(n))
+        dphi, ddphi = dp @ Pi_T, ddp @ Pi_T
     else:
         q = actuator_to_joint(arm, p)
         dq, ddq = dp @ P.T, ddp @ P.T
