@@ -19,8 +19,11 @@ their ratios; each duration against the converged one (hsarm at ``--fine`` grid
 points); the largest ``|value| / limit`` of each result sampled at 20x its grid
 density (TOPP-RA imposes its limits at the grid points only); and one full-envelope run
 (the thesis hardware, ``hsarm_core.hardware.thesis_hardware()`` as ``studies/thesis.yaml``: current, voltage, gear torque, speeds,
-friction), and one standard cycle timed with it (target under 20 ms). The process pins
-itself to one core. No claim rests on an absolute time.
+friction), and one standard cycle timed with it (target under 20 ms), fresh
+(``standard_cycle``) and re-timed from its prepared geometry (``prepare_standard_cycle``
+once, then ``PreparedCycle.time``, the co-design's use). Times are CPU times of this
+process (``time.process_time``); the process pins itself to one core. No claim rests on
+an absolute time.
 """
 
 from __future__ import annotations
@@ -94,12 +97,14 @@ def thesis_hardware() -> tuple[hc.hardware.JointHardware, ...]:
 
 
 def timed(run: Callable[[], object], repeats: int) -> tuple[float, object]:
+    """Median CPU time of this process over ``repeats`` runs (``time.process_time``: on
+    a shared machine the wall clock also counts the other processes' turns)."""
     result = run()  # warm-up
     times = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         result = run()
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     return statistics.median(times), result
 
 
@@ -155,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
     converged = hsarm_run(args.fine).duration
     print(f"converged duration (hsarm, {args.fine} grid points): {converged:.5f} s\n")
     print(
-        f"{'run':44s} {'grid':>5s} {'time [ms]':>10s} {'duration [s]':>13s} {'vs conv.':>9s}"
+        f"{'run':44s} {'grid':>5s} {'CPU [ms]':>10s} {'duration [s]':>13s} {'vs conv.':>9s}"
         f" {'worst |v|/lim at 20x':>22s}"
     )
     rows = {}

@@ -7,7 +7,9 @@ as in TOPP-RA [pham2018]_.
 
 from __future__ import annotations
 
+import collections
 import dataclasses
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
@@ -85,6 +87,33 @@ def _check_hardware(hardware: Any, n: int) -> tuple[JointHardware, ...]:
         if not isinstance(h, JointHardware):
             raise ModelError(f"hardware[{i}]: expected a JointHardware, got {type(h).__name__}")
     return hw
+
+
+#: The links-only arm and its compiled dynamics of the last few arms timed, by identity
+#: (``compiled_dynamics`` hashes the arm's arrays on every lookup).
+_LINK_DYNAMICS: collections.OrderedDict[int, tuple[Arm, Arm, Any]] = collections.OrderedDict()
+_LINK_DYNAMICS_SIZE = 8
+_LINK_DYNAMICS_LOCK = threading.Lock()
+
+
+def _link_dynamics(arm: Arm, dynamics: str) -> Callable[..., np.ndarray]:
+    """The inverse dynamics of ``arm`` without its drives (:func:`_without_drives`)."""
+    key = id(arm)
+    with _LINK_DYNAMICS_LOCK:
+        hit = _LINK_DYNAMICS.get(key)
+        if hit is not None and hit[0] is arm:
+            _LINK_DYNAMICS.move_to_end(key)
+            links, compiled = hit[1], hit[2]
+        else:
+            links, compiled = _without_drives(arm), None
+    if dynamics == "compiled" and compiled is None:
+        compiled = compiled_dynamics(links)
+    with _LINK_DYNAMICS_LOCK:
+        _LINK_DYNAMICS[key] = (arm, links, compiled)
+        _LINK_DYNAMICS.move_to_end(key)
+        while len(_LINK_DYNAMICS) > _LINK_DYNAMICS_SIZE:
+            _LINK_DYNAMICS.popitem(last=False)
+    return _inverse_dynamics(links, dynamics) if compiled is None else compiled.inverse_dynamics
 
 
 def _inverse_dynamics(arm: Arm, dynamics: str) -> Callable[..., np.ndarray]:
@@ -531,7 +560,7 @@ class PreparedPath:
             (self._grid_path, self._grid_terms) if which == "grid" else (self._chk, self._chk_terms)
         )
         if t is None:  # deferred by time_optimal until a limit needs the torque
-            ident = _inverse_dynamics(_without_drives(self.arm), self._dynamics)
+            ident = _link_dynamics(self.arm, self._dynamics)
             g, c = _torque_terms(ident, self._grid_path, self._chk)
             object.__setattr__(self, "_grid_terms", g)
             object.__setattr__(self, "_chk_terms", c)
@@ -687,7 +716,7 @@ def _prepare(
     chk = sample_path(arm, path, s[seg_chk] + ds_chk, coordinates)
     grid_terms = chk_terms = None
     if with_dynamics:
-        ident = _inverse_dynamics(_without_drives(arm), dynamics)
+        ident = _link_dynamics(arm, dynamics)
         grid_terms, chk_terms = _torque_terms(ident, grid_path, chk)
     return PreparedPath(
         arm, path, coordinates, s, grid_path, grid_terms, chk, chk_terms, seg_chk, ds_chk, dynamics
