@@ -43,7 +43,7 @@ from ..trajectory import Trajectory
 from ..validators import check_positive, check_shape
 from .moves import IK_SAMPLES, ik_branch
 from .result import TimeOptimalTrajectory
-from .time_optimal import PreparedPath, _prepare
+from .time_optimal import PreparedPath, _constraints, _prepare, _time
 
 __all__ = [
     "STANDARD_ACROSS",
@@ -556,10 +556,10 @@ class PreparedCycle:
             As :func:`standard_cycle`.
         """
         dwell = check_positive(dwell, "dwell", allow_zero=True)
+        # the limits checked and built once for all legs (the same arm and coordinates)
+        built = _constraints(self.arm, velocity, acceleration, torque, hardware, "joint")
         legs = tuple(
-            leg.time_optimal(
-                velocity=velocity, acceleration=acceleration, torque=torque, hardware=hardware
-            )
+            _time(leg, velocity, acceleration, torque, hardware, 0.0, 0.0, built)
             for leg in self.legs
         )
         pieces: list[Trajectory | float] = []

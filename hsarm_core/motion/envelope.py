@@ -55,6 +55,8 @@ Two terms are not linear in ``x = s_dot^2`` and are bounded soundly:
 
 from __future__ import annotations
 
+import collections
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
@@ -145,7 +147,7 @@ def _eta_bound(
     e0, sigma = line
     finite = np.isfinite(x_cap)[:, None]
     sd_cap = np.sqrt(np.where(finite[:, 0], x_cap, 0.0))[:, None]
-    w = np.abs(np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(hardware)], 1)) * sd_cap
+    w = np.abs(_speeds(hardware, dphi)) * sd_cap
     w_max = np.array([h.drive.max_input_speed for h in hardware])
     w = np.minimum(np.where(finite, w, w_max), w_max)
     # linear in the speed: its least value on [0, w] is at one of the two ends
@@ -160,6 +162,27 @@ def _actuator(tau: np.ndarray, P: np.ndarray) -> np.ndarray:
 def _speed(h: Any, dphi: np.ndarray, sd: Any) -> np.ndarray:
     """Motor shaft (wave-generator) speed ``N phi' s_dot`` [rad/s]."""
     return h.drive.input_speed(dphi * sd)
+
+
+#: The last few ``_speeds`` results, by the identity of the hardware and the samples
+#: (every limit of one timing asks for the same ones each round).
+_SPEEDS: collections.OrderedDict[tuple[int, int], tuple[Any, ...]] = collections.OrderedDict()
+_SPEEDS_LOCK = threading.Lock()
+
+
+def _speeds(hardware: tuple[Any, ...], dphi: np.ndarray) -> np.ndarray:
+    """Motor shaft speed per unit ``s_dot`` of every joint, ``N phi'``, shape (M, n)."""
+    key = (id(hardware), id(dphi))
+    with _SPEEDS_LOCK:
+        hit = _SPEEDS.get(key)
+        if hit is not None and hit[0] is hardware and hit[1] is dphi:
+            return hit[2]
+    w = np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(hardware)], 1)
+    with _SPEEDS_LOCK:
+        _SPEEDS[key] = (hardware, dphi, w)
+        while len(_SPEEDS) > 8:
+            _SPEEDS.popitem(last=False)
+    return w
 
 
 def _friction_bound(h: Any, dphi: np.ndarray, x_cap: np.ndarray) -> np.ndarray:
@@ -194,7 +217,7 @@ class ShaftSpeedLimit:
     speed_only: ClassVar[bool] = True
 
     def _w_per_sd(self, dphi: np.ndarray) -> np.ndarray:
-        return np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(self.hardware)], 1)
+        return _speeds(self.hardware, dphi)
 
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
         w = self._w_per_sd(terms.path.dphi)
@@ -267,7 +290,7 @@ class MotorTorqueLimit:
         f = self.friction_bounds(dphi, lin.x_cap)
         f_hi, f_lo = np.maximum(f, 0.0), np.minimum(f, 0.0)
         T = self.limit
-        speed = np.abs(np.stack([_speed(h, dphi[:, j], 1.0) for j, h in enumerate(hw)], 1))
+        speed = np.abs(_speeds(hw, dphi))
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
         up = _sqrt_pieces(sigma / e0 * speed * (T - f_hi), xr, xc)
         dn = _sqrt_pieces(sigma / e0 * speed * (T + f_lo), xr, xc)
@@ -295,8 +318,9 @@ class MotorTorqueLimit:
         tau = _actuator(state.torque, state.actuator_matrix)
         e0, sigma = self._line
         out = np.empty_like(tau)
+        speeds = _speeds(self.hardware, state.path.dphi) * state.sd
         for k, h in enumerate(self.hardware):
-            w = _speed(h, state.path.dphi[:, k], state.sd[:, 0])
+            w = speeds[:, k]
             eta = e0[k] - sigma[k] * np.abs(w)  # the law, linear in the speed
             out[:, k] = motor_torque_at(h, tau[:, k], w, eta)
         self._memo.update(state=state, tau_m=out)
@@ -414,7 +438,7 @@ class VoltageLimit:
         rc, off, ke = self._coef
         f = self.current.friction_bounds(dphi, lin.x_cap)
         hi, lo = off + np.maximum(rc * f, 0.0), off + np.minimum(rc * f, 0.0)
-        g = ke * np.stack([_speed(h, dphi[:, j], 1.0) for j, h in enumerate(self.hardware)], 1)
+        g = ke * _speeds(self.hardware, dphi)
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
         up = _sqrt_pieces(g, xr, xc)  # + g sqrt(x) on the upper side
         dn = _sqrt_pieces(-g, xr, xc)  # - g sqrt(x) on the lower side
@@ -442,8 +466,9 @@ class VoltageLimit:
     def ratio(self, state: State) -> np.ndarray:
         tau_m = self.current.motor_torque(state)
         out = np.empty_like(tau_m)
+        speeds = _speeds(self.hardware, state.path.dphi) * state.sd
         for j, h in enumerate(self.hardware):
-            w = _speed(h, state.path.dphi[:, j], state.sd[:, 0])
+            w = speeds[:, j]
             out[:, j] = h.motor.voltage(h.motor.current(tau_m[:, j]), w)
         return np.abs(out) / self.limit
 

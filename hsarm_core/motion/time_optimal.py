@@ -731,10 +731,15 @@ def _time(
     hardware: Sequence[JointHardware] | None,
     sd_start: float,
     sd_end: float,
+    built: tuple[list[Constraint], np.ndarray] | None = None,
 ) -> TimeOptimalTrajectory:
-    """The reachability solves and the check between grid points (:func:`time_optimal`)."""
+    """The reachability solves and the check between grid points (:func:`time_optimal`);
+    ``built``: :func:`_constraints`' result for these limits, if already made (the legs
+    of one cycle share it)."""
     arm = prep.arm
-    constraints, D = _constraints(arm, velocity, acceleration, torque, hardware, prep.coordinates)
+    if built is None:
+        built = _constraints(arm, velocity, acceleration, torque, hardware, prep.coordinates)
+    constraints, D = built
     x_start = check_positive(sd_start, "sd_start", allow_zero=True) ** 2
     x_end = check_positive(sd_end, "sd_end", allow_zero=True) ** 2
 
