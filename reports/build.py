@@ -35,6 +35,7 @@ from .sections_design import (
     pareto_section,
     power_section,
 )
+from .sections_motion import motion_section
 from .sections_references import references_section
 from .sections_results import appendix_section, diagnostics_section, findings_section
 from .sections_study import comparison_section, study_section
@@ -58,6 +59,7 @@ SECTIONS: tuple[tuple[str, str], ...] = (
     ("design", "The chosen design"),
     ("arm_view", "The designed arm in 3-D"),
     ("validation", "Validation"),
+    ("motion", "Time-optimal motion: the standard cycle"),
     ("diagnostics", "Solver diagnostics"),
     ("findings", "Findings beyond the source"),
     ("provenance", "Provenance"),
@@ -75,6 +77,7 @@ _BUILDERS: tuple[Callable[..., None], ...] = (
     design_section,
     arm_view_section,
     validation_section,
+    motion_section,
     diagnostics_section,
     findings_section,
 )

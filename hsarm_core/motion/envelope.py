@@ -8,13 +8,31 @@ makes it):
 
 * motor speed ``w = N phi' s_dot`` (:meth:`HarmonicDrive.input_speed`), within the
   motor's maximum speed and the gear's maximum input speed;
-* motor torque ``tau_m = tau_act / N + T_f(w)``, the drive friction
-  :meth:`HarmonicDrive.friction_torque`, within :attr:`JointHardware.motor_torque_limit`
-  (the motor's peak torque and the amplifier's peak current times ``Kt``);
+* motor torque ``tau_m = T_in(tau_act, w) + T_f(w)``: the actuator torque through the
+  gear at its efficiency ``eta(w)`` (:func:`laws.geared_input_torque
+  <hsarm_core.hardware.laws.geared_input_torque>`: ``tau_act / (N eta)`` when the motor
+  drives, ``eta tau_act / N`` when the load back-drives it, ``tau_act / N`` at rest)
+  plus the drive's no-load friction :meth:`HarmonicDrive.friction_torque`, within
+  :attr:`JointHardware.motor_torque_limit` (the motor's peak torque and the
+  amplifier's peak current times ``Kt``). ``eta(w)`` is the catalogue efficiency at
+  rated torque, corrected for the input speed (:meth:`HarmonicDrive.efficiency`,
+  [hd-csf-catalogue]) at 25 C (:func:`drive_efficiency`). In the rows it is taken at
+  each grid point's least value over the speeds allowed there (up to ``x_cap``; the
+  correction is linear in the speed, so at standstill or at that speed), and as the sign of ``tau_act w`` is not known
+  ahead, a row holds for both ``1 / (N eta)`` and ``eta / N`` (it is linear in that
+  factor, so it holds for the one that applies, ``1 / N`` at rest included); the check
+  between grid points uses ``eta`` at the actual speed;
 * the gear's output torque ``tau_act - N^2 J phi_ddot`` within its repeated peak torque;
 * the amplifier's output voltage against the motor's terminal voltage
   ``V = motor.voltage(motor.current(tau_m), w)`` (``R i + Ke w``: the torque available
   falls with speed).
+
+What this leaves out: the efficiency's fall at part load (the catalogue's torque factor:
+at the current limit the drive runs above its rated torque, where the factor is 1), its
+rise with temperature (taken at 25 C), and the reflected rotor inertia's torque, which is passed through
+the gear with the links' (conservative: it does not pass the teeth). The no-load
+running torque is counted on top of the rated efficiency, which already holds it at the
+rated point (conservative by ``T_nl``).
 
 No law is written here: every coefficient comes from evaluating the hardware objects'
 own methods. The voltage law is affine in current and speed, so its coefficients are
@@ -37,24 +55,103 @@ Two terms are not linear in ``x = s_dot^2`` and are bounded soundly:
 
 from __future__ import annotations
 
+import collections
+import threading
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import numpy as np
 
+from ..hardware import laws
 from .constraints import GridTerms, Linearisation, Rows, State, symmetric_rows
 
 __all__ = [
+    "EFFICIENCY_TEMPERATURE_C",
     "DriveTorqueLimit",
     "MotorTorqueLimit",
     "ShaftSpeedLimit",
     "VoltageLimit",
+    "drive_efficiency",
     "envelope_constraints",
+    "motor_torque_at",
 ]
 
 #: Smallest ``x_ref / x_cap`` a tangent is taken at (an infinitely steep tangent at 0).
 _X_REF_FLOOR = 1e-9
+
+
+#: Temperature the drives' efficiency is taken at [deg C] (the catalogue's reference).
+EFFICIENCY_TEMPERATURE_C = 25.0
+
+
+def drive_efficiency(hardware: Sequence[Any], input_speed: Any) -> np.ndarray:
+    """The gear efficiency the envelope applies at the motor shaft speeds ``input_speed``.
+
+    The catalogue efficiency at rated output torque (:meth:`HarmonicDrive.efficiency`:
+    the rated efficiency corrected for the speed, [hd-csf-catalogue]) at
+    :data:`EFFICIENCY_TEMPERATURE_C`.
+
+    Parameters
+    ----------
+    hardware : sequence of JointHardware, length n
+    input_speed : ndarray, shape (M, n) or (n,) [rad/s]
+        Wave-generator (motor shaft) speed of each joint (sign ignored).
+
+    Returns
+    -------
+    eta : ndarray, the shape of ``input_speed``
+    """
+    w = np.asarray(input_speed, dtype=float)
+    out = np.empty_like(w)
+    for k, h in enumerate(hardware):
+        d = h.drive
+        out[..., k] = d.efficiency(w[..., k], d.rated_torque, EFFICIENCY_TEMPERATURE_C)
+    return out
+
+
+def motor_torque_at(h: Any, tau_act: Any, w: Any, efficiency: Any = None) -> np.ndarray:
+    """Motor torque ``T_in(tau_act, w) + T_f(w)`` [N m] of one joint: the actuator torque
+    through the gear at its efficiency at the speed (:func:`laws.geared_input_torque
+    <hsarm_core.hardware.laws.geared_input_torque>`, :func:`drive_efficiency`) plus the
+    drive's no-load friction.
+
+    Parameters
+    ----------
+    h : JointHardware
+    tau_act : ndarray [N m]
+        Actuator torque (gear output side).
+    w : ndarray [rad/s]
+        Motor shaft speed, the shape of ``tau_act`` (or a scalar).
+    efficiency : ndarray, optional
+        ``eta`` at ``w`` if already known (default: :func:`drive_efficiency`).
+    """
+    tau_act = np.asarray(tau_act, dtype=float)
+    w = np.broadcast_to(np.asarray(w, dtype=float), tau_act.shape)
+    eta = drive_efficiency((h,), w[..., None])[..., 0] if efficiency is None else efficiency
+    return laws.geared_input_torque(tau_act, w, h.ratio, eta) + h.drive.friction_torque(w)
+
+
+def _efficiency_line(hardware: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """``eta(w) = e0 - sigma |w|`` per joint: the law's value at rest and its fall per
+    rad/s, as differences of evaluations (the correction is linear in the speed)."""
+    w1 = np.array([h.drive.max_input_speed for h in hardware])
+    e0 = drive_efficiency(hardware, np.zeros(w1.size))
+    return e0, (e0 - drive_efficiency(hardware, w1)) / w1
+
+
+def _eta_bound(
+    hardware: tuple[Any, ...], line: tuple[np.ndarray, np.ndarray], dphi: np.ndarray, x_cap: Any
+) -> np.ndarray:
+    """The least efficiency at each grid point over the speeds allowed there, (M, n)."""
+    e0, sigma = line
+    finite = np.isfinite(x_cap)[:, None]
+    sd_cap = np.sqrt(np.where(finite[:, 0], x_cap, 0.0))[:, None]
+    w = np.abs(_speeds(hardware, dphi)) * sd_cap
+    w_max = np.array([h.drive.max_input_speed for h in hardware])
+    w = np.minimum(np.where(finite, w, w_max), w_max)
+    # linear in the speed: its least value on [0, w] is at one of the two ends
+    return e0 - np.maximum(sigma, 0.0) * w
 
 
 def _actuator(tau: np.ndarray, P: np.ndarray) -> np.ndarray:
@@ -65,6 +162,27 @@ def _actuator(tau: np.ndarray, P: np.ndarray) -> np.ndarray:
 def _speed(h: Any, dphi: np.ndarray, sd: Any) -> np.ndarray:
     """Motor shaft (wave-generator) speed ``N phi' s_dot`` [rad/s]."""
     return h.drive.input_speed(dphi * sd)
+
+
+#: The last few ``_speeds`` results, by the identity of the hardware and the samples
+#: (every limit of one timing asks for the same ones each round).
+_SPEEDS: collections.OrderedDict[tuple[int, int], tuple[Any, ...]] = collections.OrderedDict()
+_SPEEDS_LOCK = threading.Lock()
+
+
+def _speeds(hardware: tuple[Any, ...], dphi: np.ndarray) -> np.ndarray:
+    """Motor shaft speed per unit ``s_dot`` of every joint, ``N phi'``, shape (M, n)."""
+    key = (id(hardware), id(dphi))
+    with _SPEEDS_LOCK:
+        hit = _SPEEDS.get(key)
+        if hit is not None and hit[0] is hardware and hit[1] is dphi:
+            return hit[2]
+    w = np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(hardware)], 1)
+    with _SPEEDS_LOCK:
+        _SPEEDS[key] = (hardware, dphi, w)
+        while len(_SPEEDS) > 8:
+            _SPEEDS.popitem(last=False)
+    return w
 
 
 def _friction_bound(h: Any, dphi: np.ndarray, x_cap: np.ndarray) -> np.ndarray:
@@ -99,7 +217,7 @@ class ShaftSpeedLimit:
     speed_only: ClassVar[bool] = True
 
     def _w_per_sd(self, dphi: np.ndarray) -> np.ndarray:
-        return np.stack([_speed(h, dphi[:, k], 1.0) for k, h in enumerate(self.hardware)], 1)
+        return _speeds(self.hardware, dphi)
 
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
         w = self._w_per_sd(terms.path.dphi)
@@ -118,7 +236,7 @@ class ShaftSpeedLimit:
 
 @dataclass(frozen=True, slots=True)
 class MotorTorqueLimit:
-    """``|tau_act / N + T_f(w)| <= min(T_peak, Kt I_peak,amp)`` (the current limit).
+    """``|T_in(tau_act) + T_f(w)| <= min(T_peak, Kt I_peak,amp)`` (the current limit).
 
     Parameters
     ----------
@@ -131,30 +249,81 @@ class MotorTorqueLimit:
     needs_torque: ClassVar[bool] = True
     needs_linearisation: ClassVar[bool] = True
     speed_only: ClassVar[bool] = False
+    _line: tuple[np.ndarray, np.ndarray] = field(init=False, repr=False)
+    _limit: np.ndarray = field(init=False, repr=False)
+    _memo: dict[str, Any] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_line", _efficiency_line(tuple(self.hardware)))
+        object.__setattr__(self, "_limit", np.array([h.motor_torque_limit for h in self.hardware]))
+        object.__setattr__(self, "_memo", {})
 
     @property
     def limit(self) -> np.ndarray:
-        return np.array([h.motor_torque_limit for h in self.hardware])
+        return self._limit
+
+    def friction_bounds(self, dphi: np.ndarray, x_cap: np.ndarray) -> np.ndarray:
+        """:func:`_friction_bound` of every joint, (M, n); the last result kept (the
+        rows of one timing ask for the same ``dphi`` and ``x_cap`` each round)."""
+        m = self._memo
+        if m.get("f_dphi") is dphi and m.get("f_cap") is x_cap:
+            return m["f"]
+        f = np.stack(
+            [_friction_bound(h, dphi[:, j], x_cap) for j, h in enumerate(self.hardware)], 1
+        )
+        m.update(f_dphi=dphi, f_cap=x_cap, f=f)
+        return f
 
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
+        # Driving, |tau / (N eta(w)) + f| <= T with eta(w) = e0 - sigma |w| and
+        # |w| = c sqrt(x): |tau| / (N e0) + f + (sigma c / e0)(T - f) sqrt(x) <= T, the
+        # sqrt(x) term bounded as the back EMF (_sqrt_pieces: the tangent at x_ref where
+        # it works against the limit). Back-driven, eta |tau| / N is less: the same rows.
+        if lin is None:
+            raise ValueError("MotorTorqueLimit.rows: needs a Linearisation (the sqrt(x) term)")
         P, dphi = terms.actuator_matrix, terms.path.dphi
-        N = np.array([h.ratio for h in self.hardware])
-        a, b, c = (_actuator(t, P) / N for t in (terms.torque_a, terms.torque_b, terms.torque_c))
-        x_cap = lin.x_cap if lin is not None else np.full(dphi.shape[0], np.inf)
-        f = np.stack(
-            [_friction_bound(h, dphi[:, k], x_cap) for k, h in enumerate(self.hardware)], 1
-        )
-        return symmetric_rows(
-            self.name, a, b, c + np.maximum(f, 0.0), self.limit, c + np.minimum(f, 0.0)
+        hw = self.hardware
+        N = np.array([h.ratio for h in hw])
+        e0, sigma = self._line
+        k = 1.0 / (N * e0)
+        a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
+        f = self.friction_bounds(dphi, lin.x_cap)
+        f_hi, f_lo = np.maximum(f, 0.0), np.minimum(f, 0.0)
+        T = self.limit
+        speed = np.abs(_speeds(hw, dphi))
+        xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
+        up = _sqrt_pieces(sigma / e0 * speed * (T - f_hi), xr, xc)
+        dn = _sqrt_pieces(sigma / e0 * speed * (T + f_lo), xr, xc)
+        n = a.shape[1]
+        alpha, beta = [a, -a], [b + up[0], -b + dn[0]]
+        fixed = [-c - f_hi - up[1], c + f_lo - dn[1]]
+        if np.any(sigma < 0):  # an efficiency rising with speed: the chords' second piece
+            alpha += [a, -a]
+            beta += [b + up[2], -b + dn[2]]
+            fixed += [-c - f_hi - up[3], c + f_lo - dn[3]]
+        return Rows(
+            alpha=np.concatenate(alpha, axis=1),
+            beta=np.concatenate(beta, axis=1),
+            fixed=np.concatenate(fixed, axis=1),
+            limit=np.concatenate([np.broadcast_to(T, a.shape)] * len(alpha), axis=1),
+            joint=np.tile(np.arange(n), len(alpha)),
+            name=self.name,
         )
 
     def motor_torque(self, state: State) -> np.ndarray:
-        """``tau_m`` [N m], shape (M, n), with the friction at the actual speed."""
+        """``tau_m`` [N m], shape (M, n), with the friction at the actual speed (the last
+        state's kept: the voltage asks for the same)."""
+        if self._memo.get("state") is state:
+            return self._memo["tau_m"]
         tau = _actuator(state.torque, state.actuator_matrix)
+        e0, sigma = self._line
         out = np.empty_like(tau)
+        speeds = _speeds(self.hardware, state.path.dphi) * state.sd
         for k, h in enumerate(self.hardware):
-            w = _speed(h, state.path.dphi[:, k], state.sd[:, 0])
-            out[:, k] = tau[:, k] / h.ratio + h.drive.friction_torque(w)
+            w = speeds[:, k]
+            eta = e0[k] - sigma[k] * np.abs(w)  # the law, linear in the speed
+            out[:, k] = motor_torque_at(h, tau[:, k], w, eta)
+        self._memo.update(state=state, tau_m=out)
         return out
 
     def ratio(self, state: State) -> np.ndarray:
@@ -231,10 +400,20 @@ class VoltageLimit:
     needs_torque: ClassVar[bool] = True
     needs_linearisation: ClassVar[bool] = True
     speed_only: ClassVar[bool] = False
+    current: MotorTorqueLimit | None = field(default=None, repr=False)
+    _coef: tuple[np.ndarray, ...] = field(init=False, repr=False)
+    _limit: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.current is None:
+            object.__setattr__(self, "current", MotorTorqueLimit(tuple(self.hardware)))
+        object.__setattr__(self, "_coef", self._coefficients())
+        limit = np.array([h.amplifier.max_output_voltage for h in self.hardware])
+        object.__setattr__(self, "_limit", limit)
 
     @property
     def limit(self) -> np.ndarray:
-        return np.array([h.amplifier.max_output_voltage for h in self.hardware])
+        return self._limit
 
     def _coefficients(self) -> tuple[np.ndarray, ...]:
         """Per joint ``(R ci, R i0 + V0, Ke)``: ``V = R (ci tau_m + i0) + Ke w + V0``."""
@@ -255,33 +434,41 @@ class VoltageLimit:
             raise ValueError("VoltageLimit.rows: needs a Linearisation (the sqrt(x) term)")
         P, dphi = terms.actuator_matrix, terms.path.dphi
         N = np.array([h.ratio for h in self.hardware])
-        rc, off, ke = self._coefficients()
-        k = rc / N
-        a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
-        f = np.stack(
-            [_friction_bound(h, dphi[:, j], lin.x_cap) for j, h in enumerate(self.hardware)], 1
-        )
-        hi, lo = c + off + np.maximum(rc * f, 0.0), c + off + np.minimum(rc * f, 0.0)
-        g = ke * np.stack([_speed(h, dphi[:, j], 1.0) for j, h in enumerate(self.hardware)], 1)
+        eta = _eta_bound(self.hardware, self.current._line, dphi, lin.x_cap)
+        rc, off, ke = self._coef
+        f = self.current.friction_bounds(dphi, lin.x_cap)
+        hi, lo = off + np.maximum(rc * f, 0.0), off + np.minimum(rc * f, 0.0)
+        g = ke * _speeds(self.hardware, dphi)
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
         up = _sqrt_pieces(g, xr, xc)  # + g sqrt(x) on the upper side
         dn = _sqrt_pieces(-g, xr, xc)  # - g sqrt(x) on the lower side
-        lim = np.broadcast_to(self.limit, a.shape)
-        n = a.shape[1]
+        n = N.size
+        al, be, fx = [], [], []
+        # T_in = k tau_act with k = 1 / (N eta) (driving) or eta / N (back-driven): the
+        # rows hold for both, so for the one that applies
+        for k in (rc / (N * eta), rc * eta / N):
+            a, b, c = (
+                _actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c)
+            )
+            al += [a, a, -a, -a]
+            be += [b + up[0], b + up[2], -b + dn[0], -b + dn[2]]
+            fx += [-c - hi - up[1], -c - hi - up[3], c + lo - dn[1], c + lo - dn[3]]
+        lim = np.broadcast_to(self.limit, al[0].shape)
         return Rows(
-            alpha=np.concatenate([a, a, -a, -a], axis=1),
-            beta=np.concatenate([b + up[0], b + up[2], -b + dn[0], -b + dn[2]], axis=1),
-            fixed=np.concatenate([-hi - up[1], -hi - up[3], lo - dn[1], lo - dn[3]], axis=1),
-            limit=np.concatenate([lim] * 4, axis=1),
-            joint=np.tile(np.arange(n), 4),
+            alpha=np.concatenate(al, axis=1),
+            beta=np.concatenate(be, axis=1),
+            fixed=np.concatenate(fx, axis=1),
+            limit=np.concatenate([lim] * len(al), axis=1),
+            joint=np.tile(np.arange(n), len(al)),
             name=self.name,
         )
 
     def ratio(self, state: State) -> np.ndarray:
-        tau_m = MotorTorqueLimit(self.hardware).motor_torque(state)
+        tau_m = self.current.motor_torque(state)
         out = np.empty_like(tau_m)
+        speeds = _speeds(self.hardware, state.path.dphi) * state.sd
         for j, h in enumerate(self.hardware):
-            w = _speed(h, state.path.dphi[:, j], state.sd[:, 0])
+            w = speeds[:, j]
             out[:, j] = h.motor.voltage(h.motor.current(tau_m[:, j]), w)
         return np.abs(out) / self.limit
 
@@ -289,10 +476,11 @@ class VoltageLimit:
 def envelope_constraints(hardware: Sequence[Any]) -> tuple[Any, ...]:
     """The full envelope of :mod:`.envelope` for one :class:`JointHardware` per joint."""
     hw = tuple(hardware)
+    current = MotorTorqueLimit(hw)
     return (
         ShaftSpeedLimit(hw, np.array([h.motor.max_speed for h in hw]), "motor_speed"),
         ShaftSpeedLimit(hw, np.array([h.drive.max_input_speed for h in hw]), "drive_input_speed"),
-        MotorTorqueLimit(hw),
+        current,
         DriveTorqueLimit(hw),
-        VoltageLimit(hw),
+        VoltageLimit(hw, current=current),
     )
