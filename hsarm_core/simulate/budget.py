@@ -278,6 +278,9 @@ class AttainedPose:
         ISO 9283 position stabilisation time (NaN at a fixed hold).
     stabilisation : PoseStabilisation or None
         The whole ISO 9283 stabilisation record, overshoot included (None at a fixed hold).
+    unsettled_sensor_position : ndarray, shape (3,) [m] or None
+        The sensor-based position at the end of the commanded motion (what a reading
+        without waiting would see; :attr:`EndReading.unsettled`).
     """
 
     position: np.ndarray
@@ -286,6 +289,7 @@ class AttainedPose:
     settling_time: float
     stabilisation_time: float
     stabilisation: PoseStabilisation | None = None
+    unsettled_sensor_position: np.ndarray | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -293,13 +297,20 @@ class EndReading:
     """Reads the pose of a run (a picklable ``reduce`` for :func:`simulate_batch`).
 
     ``band=None``: at the last sample (the end of the fixed hold); else at the ISO 9283
-    stabilisation instant for this band [m] (module notes).
+    stabilisation instant for this band [m] (module notes). ``unsettled``: also the
+    sensor-based position at the end of the commanded motion.
     """
 
     band: float | None = None
+    unsettled: bool = False
 
     def __call__(self, res: SimulationResult) -> AttainedPose:
         end_of_motion = res.duration - res.config.hold_time
+        tool = (
+            res.tool_pose[:, :3, 3]
+            if res.tool_pose is not None
+            else forward_kinematics(res.kinematic_arm, res.q)[:, :3, 3]
+        )
         if self.band is None:
             k = -1
             settle = stab = float("nan")
@@ -307,8 +318,8 @@ class EndReading:
         else:
             after = np.flatnonzero(res.t >= end_of_motion - 1e-12)
             k0 = int(after[0]) if after.size else 0
-            p = forward_kinematics(res.kinematic_arm, res.q[k0:])[:, :3, 3]
-            d = forward_kinematics(res.arm, res.q_des[-1])[:3, 3] - p[0]
+            p = tool[k0:]
+            d = res.tool_des_end - p[0]
             st = pose_stabilisation(
                 res.t[k0:], p, self.band, approach_direction=d if np.any(d) else None
             )
@@ -316,9 +327,15 @@ class EndReading:
             k = min(k, res.t.size - 1)
             settle = float(res.t[k] - end_of_motion)
             stab = st.stabilisation_time
-        pos = forward_kinematics(res.kinematic_arm, res.q[k])[:3, 3]
-        spos = forward_kinematics(res.arm, res.q_meas[k])[:3, 3]
-        return AttainedPose(pos, spos, float(res.t[k]), settle, stab, st)
+        pos = tool[k].copy()
+        if self.unsettled:
+            k1 = int(np.searchsorted(res.t, end_of_motion - 1e-12))
+            k1 = min(k1, res.t.size - 1)
+            sp = forward_kinematics(res.arm, res.q_meas[[k, k1]])[:, :3, 3]
+            spos, unsettled = sp[0], sp[1]
+        else:
+            spos, unsettled = forward_kinematics(res.arm, res.q_meas[k])[:3, 3], None
+        return AttainedPose(pos, spos, float(res.t[k]), settle, stab, st, unsettled)
 
 
 @dataclass(frozen=True, slots=True)

@@ -246,7 +246,7 @@ class SimulationConfig:
             self.rigid,
             self.control_law,
             self.velocity_estimate,
-            self.quantization,
+            "runtime" if self.errors.superset else self.quantization,
             self.saturation,
             self.friction,
             *self.errors.structure_key(),

@@ -141,7 +141,12 @@ PARAM = Layout(
         "hyst_slip",  # slip torque H of the hysteresis element [N m]
         "hyst_stiffness",  # its stick stiffness k_h [N m/rad]
     ),
-    ("servo_period", "drive_temperature"),
+    (
+        "servo_period",
+        "drive_temperature",
+        "quantize",  # 1: the sensors count and the D/A quantises (ErrorSources.superset)
+        "efficiency_loss",  # 1: the efficiency map is the drive loss (ErrorSources.superset)
+    ),
 )
 #: Signals of each servo period.
 SIGNAL = Layout(
@@ -219,6 +224,22 @@ def measured_angle(
     """
     errors = cfg.errors
     angle = N * psi
+    if errors.superset:  # every term built, the parameters select (ErrorSources.superset)
+        numeric = isinstance(psi, np.ndarray)
+        cyc = np.asarray(dt.sensor_error_cycles) if numeric else _dm(dt.sensor_error_cycles)
+        res = dt.sensor_resolution if numeric else _dm(dt.sensor_resolution)
+        angle = angle + laws.sensor_periodic_error(
+            angle, params["sensor_error_amp"], cyc, params["sensor_error_phase"]
+        )
+        angle = angle + noise
+        counted = laws.sensor_reading(angle, res, params["sensor_offset"]) / N
+        on = params["quantize"]
+        meas = (
+            np.where(np.asarray(on) > 0.5, counted, angle / N)
+            if numeric
+            else ca.if_else(on > 0.5, counted, angle / N)
+        )
+        return meas - params["zero_offset"]
     if errors.sensor_error:
         angle = angle + laws.sensor_periodic_error(
             angle,
@@ -272,7 +293,14 @@ class _Builder:
         i = ca.fmin(ca.fmax(i_cmd, lo), hi)
         return i, ca.if_else(ca.fabs(i - i_cmd) > 0, 1.0, 0.0)
 
-    def friction(self, motor_rate_out: Any, tau_d: Any, scale: Any, temperature: Any) -> Any:
+    def friction(
+        self,
+        motor_rate_out: Any,
+        tau_d: Any,
+        scale: Any,
+        temperature: Any,
+        efficiency_on: Any = 0.0,
+    ) -> Any:
         """Drive friction referred to the output: ``N s (T_nl + mu |tau_d| / N) tanh(N psid / w_s)``.
 
         ``N s`` times :func:`laws.drive_friction_torque
@@ -284,7 +312,8 @@ class _Builder:
         if not self.cfg.friction:
             return ca.DM.zeros(self.n)
         dt = self.dt
-        if self.cfg.errors.drive_loss == "efficiency":
+        superset = self.cfg.errors.superset
+        if superset or self.cfg.errors.drive_loss == "efficiency":
             rows = []
             for j in range(self.n):
                 w_in = float(dt.ratio[j]) * motor_rate_out[j]
@@ -308,7 +337,9 @@ class _Builder:
                         float(dt.friction_smoothing[j]),
                     )
                 )
-            return self.N * scale * ca.vertcat(*rows)
+            eff = self.N * scale * ca.vertcat(*rows)
+            if not superset:
+                return eff
         at_input = laws.drive_friction_torque(
             self.N * motor_rate_out,
             tau_d,
@@ -317,7 +348,10 @@ class _Builder:
             _dm(dt.load_loss),
             _dm(dt.friction_smoothing),
         )
-        return self.N * scale * at_input
+        fric = self.N * scale * at_input
+        if superset:
+            return ca.if_else(efficiency_on > 0.5, eff, fric)
+        return fric
 
     # -- one integration step ---------------------------------------------------------
     def substep(self) -> ca.Function:
@@ -342,7 +376,13 @@ class _Builder:
             i, lim = self.limits(i_cmd, w_pred)
             tau_m = N * laws.motor_torque(i, Kt)  # motor torque referred to the output
             tau_tr0 = tau_m - Jr * Z["aphi"]
-            tau_f = self.friction(phid_m, tau_tr0, Pp["friction_scale"], Pp["drive_temperature"])
+            tau_f = self.friction(
+                phid_m,
+                tau_tr0,
+                Pp["friction_scale"],
+                Pp["drive_temperature"],
+                Pp["efficiency_loss"],
+            )
             rhs = tau_m - tau_f + dist - b
             dphid = spd_solve(M / h + ca.diag(Jr / h), rhs)
             phid1 = phid + dphid
@@ -356,7 +396,7 @@ class _Builder:
             psid_m = psid + 0.5 * h * Z["apsi"]
             c = Pp["damping"]
             tau_s, k = spring_sx(psi_m - phi_m, dt)
-            hyst = cfg.errors.hysteresis
+            hyst = cfg.errors.hysteresis or cfg.errors.superset
             if hyst:
                 # the hysteresis element at the predicted midpoint, its stick stiffness in
                 # the linearised slope (laws.hysteresis_torque_update)
@@ -369,7 +409,9 @@ class _Builder:
             tau_d0 = tau_s + c * ddel
             i, lim = self.limits(i_cmd, N * psid_m)
             tau_m = N * laws.motor_torque(i, Kt)  # motor torque referred to the output
-            tau_f = self.friction(psid_m, tau_d0, Pp["friction_scale"], Pp["drive_temperature"])
+            tau_f = self.friction(
+                psid_m, tau_d0, Pp["friction_scale"], Pp["drive_temperature"], Pp["efficiency_loss"]
+            )
             r = tau_m - tau_f - tau_d0
             den = Jr / h + g
             A = M / h + ca.diag(g * (Jr / h) / den)
@@ -444,7 +486,11 @@ class _Builder:
             u = u_req
             integral = X["integral"] + Ts * e
         v = u * volts_per_torque
-        if cfg.quantization:
+        if cfg.errors.superset:
+            v_q = vmin + laws.dac_code(v, vmin, step, _dm(dt.dac_codes)) * step
+            v_c = ca.fmin(ca.fmax(v, vmin), vmax) if cfg.saturation else v
+            v = ca.if_else(Pp["quantize"] > 0.5, v_q, v_c)
+        elif cfg.quantization:
             code = laws.dac_code(v, vmin, step, _dm(dt.dac_codes))
             v = vmin + code * step
         elif cfg.saturation:

@@ -144,6 +144,11 @@ class SimulationResult:
         perturbed one when ``config.link_length_error > 0``, else ``arm``).
     drive_train : DriveTrain
     seed : int
+    tool_pose : ndarray, shape (m, 4, 4), optional
+        The attained tool pose at each sample (``kinematic_arm``'s forward kinematics of
+        ``q``), kept so that readings of the pose need not compute it again.
+    commanded_tool_pose : ndarray, shape (m, 4, 4), optional
+        The commanded tool pose at each sample (``arm``'s forward kinematics of ``q_des``).
     """
 
     t: np.ndarray
@@ -187,6 +192,8 @@ class SimulationResult:
     kinematic_arm: Arm
     drive_train: DriveTrain
     seed: int
+    tool_pose: np.ndarray | None = None
+    commanded_tool_pose: np.ndarray | None = None
 
     @property
     def n_joints(self) -> int:
@@ -205,8 +212,19 @@ class SimulationResult:
         """Time the D/A clipped, per joint [s], shape (n,)."""
         return self.dac_sat.sum(axis=0) * self.config.servo_period
 
+    @property
+    def tool_des_end(self) -> np.ndarray:
+        """The commanded tool position at the end of the move [m], shape (3,)."""
+        if self.commanded_tool_pose is not None:
+            return self.commanded_tool_pose[-1, :3, 3].copy()
+        from ..kinematics import forward_kinematics
+
+        return forward_kinematics(self.arm, self.q_des[-1])[:3, 3]
+
     def final_tool_pose(self) -> np.ndarray:
         """Attained tool pose at the last sample, shape (4, 4) (``kinematic_arm``'s FK)."""
+        if self.tool_pose is not None:
+            return self.tool_pose[-1].copy()
         from ..kinematics import forward_kinematics
 
         return forward_kinematics(self.kinematic_arm, self.q[-1])

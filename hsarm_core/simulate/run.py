@@ -44,6 +44,7 @@ class _Plan:
     gains: tuple[np.ndarray, np.ndarray, np.ndarray]
     alpha: np.ndarray
     damping: np.ndarray
+    tool_des: np.ndarray  # (m, 4, 4): the commanded tool pose at each sample
 
 
 def _broadcast_gains(gains: PIDGains, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -139,12 +140,24 @@ def _plan(
     for name, arr in (("phi_d", phi_d), ("phid_d", phid_d), ("phidd_d", phidd_d), ("dist", dist)):
         inputs[:, INPUT.slice(name, n)] = arr
     return _Plan(
-        plant_arm, dt, cfg, t, q_des, qd_des, qdd_des, inputs, (kp, kv, ki), alpha, damping
+        plant_arm,
+        dt,
+        cfg,
+        t,
+        q_des,
+        qd_des,
+        qdd_des,
+        inputs,
+        (kp, kv, ki),
+        alpha,
+        damping,
+        forward_kinematics(plant_arm, q_des),
     )
 
 
 def _quantize(plan: _Plan, psi: np.ndarray, params: dict[str, np.ndarray]) -> np.ndarray:
     """The sensor reading at ``psi`` (output side, no noise): the controller's formula in NumPy."""
+    params = {**params, "quantize": float(plan.cfg.quantization)}
     return np.array(
         measured_angle(psi, 0.0, params, plan.dt, plan.cfg, plan.dt.ratio, plan.arm.n_joints),
         dtype=float,
@@ -174,7 +187,9 @@ def _initial_state(
 
     ``sensor_offset``: the sensor grid offset, or the dict of the error sources' run
     parameters (:data:`PARAM` blocks); ``hysteresis_torque``: the hysteresis element's
-    torque at the start (the drive's spring then carries the rest of the load).
+    torque at the start (the drive's spring then carries the rest of the load). Every
+    per-run argument may carry a leading axis of runs, shape (R, n): the states of R
+    runs in one vectorised pass, shape (R, n_state) (what :func:`simulate_batch` does).
     """
     arm, dt, cfg = plan.arm, plan.dt, plan.cfg
     n = arm.n_joints
@@ -186,7 +201,7 @@ def _initial_state(
     P, c = arm.actuator_matrix, arm.actuator_offset
     kp, _, ki = plan.gains
     phi_d0 = plan.inputs[0, INPUT.slice("phi_d", n)]
-    psi = phi_d0 + start_offset
+    psi = phi_d0 + np.asarray(start_offset, dtype=float)
     if cfg.errors.homing_repeatability > 0:
         psi = psi + params["zero_offset"]
     integral = np.zeros(n)
@@ -194,16 +209,17 @@ def _initial_state(
     if cfg.initial_equilibrium:
         # gravity at the undeflected pose, then once more at the deflected one (the
         # deflection, ~1e-4 rad, changes gravity by a relative ~1e-4)
-        tau_g = gravity_torques(arm, P @ psi + c, coordinates="actuator")
+        tau_g = gravity_torques(arm, psi @ P.T + c, coordinates="actuator")
         if not cfg.rigid:
             phi = psi - dt.deflection(tau_g - h0)
-            tau_g = gravity_torques(arm, P @ phi + c, coordinates="actuator")
+            tau_g = gravity_torques(arm, phi @ P.T + c, coordinates="actuator")
         meas = _quantize(plan, psi, params)
         e = phi_d0 - meas
-        q_meas = P @ meas + c
+        q_meas = meas @ P.T + c
         if cfg.control_law == "computed_torque":
             beta = gravity_torques(arm, q_meas, coordinates="actuator")
-            f = np.linalg.solve(mass_matrix(arm, q_meas, coordinates="actuator"), tau_g - beta)
+            Mq = mass_matrix(arm, q_meas, coordinates="actuator")
+            f = np.linalg.solve(Mq, (tau_g - beta)[..., None])[..., 0]
         else:
             beta = (
                 gravity_torques(arm, q_meas, coordinates="actuator")
@@ -217,7 +233,7 @@ def _initial_state(
             psi = np.where(with_i, psi, phi_d0 - f / kp + start_offset)
             phi = psi if cfg.rigid else psi - dt.deflection(tau_g - h0)
     meas_prev = _quantize(plan, psi, params)
-    x0 = np.zeros(STATE.size(n))
+    x0 = np.zeros((*np.shape(psi)[:-1], STATE.size(n)))
     for name, v in (
         ("phi", phi),
         ("psi", psi),
@@ -225,7 +241,7 @@ def _initial_state(
         ("meas_prev", meas_prev),
         ("hyst", h0),
     ):
-        x0[STATE.slice(name, n)] = v
+        x0[..., STATE.slice(name, n)] = v
     return x0
 
 
@@ -294,6 +310,8 @@ def run_parameters(
         *src.items(),
         ("servo_period", plan.cfg.servo_period),
         ("drive_temperature", plan.cfg.errors.drive_temperature_c),
+        ("quantize", float(plan.cfg.quantization)),
+        ("efficiency_loss", float(plan.cfg.errors.drive_loss == "efficiency")),
     ):
         p[PARAM.slice(name, n)] = v
     return p
@@ -326,9 +344,13 @@ def _rotation_angle(Ra: np.ndarray, Rb: np.ndarray) -> np.ndarray:
     return np.arccos(np.clip(0.5 * (tr - 1.0), -1.0, 1.0))
 
 
-def _execute(plan: _Plan, seed: int, calibration_seed: int | None) -> SimulationResult:
-    arm, dt, cfg = plan.arm, plan.dt, plan.cfg
-    n = arm.n_joints
+def _draws(
+    plan: _Plan, seed: int, calibration_seed: int | None
+) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray], np.ndarray, np.ndarray | None]:
+    """A run's random draws: friction factors, start offset, the error sources'
+    parameters, the hysteresis start torque and the reading noise."""
+    dt, cfg = plan.dt, plan.cfg
+    n = dt.n_joints
     rng = np.random.default_rng(seed)
     u_fric = rng.random(n)
     u_start = rng.random(n)
@@ -336,7 +358,19 @@ def _execute(plan: _Plan, seed: int, calibration_seed: int | None) -> Simulation
     start_offset = cfg.start_offset_counts * (2.0 * u_start - 1.0) * dt.joint_resolution
     cal = seed if calibration_seed is None else calibration_seed
     sources, h0, noise = _source_parameters(plan, seed, cal)
-    x0 = _initial_state(plan, start_offset, sources, h0)
+    return fric, start_offset, sources, h0, noise
+
+
+def _execute(
+    plan: _Plan, seed: int, calibration_seed: int | None, x0: np.ndarray | None = None
+) -> SimulationResult:
+    """One run; ``x0`` its initial state if already computed (:func:`simulate_batch`
+    computes the runs' states in one vectorised pass)."""
+    arm, dt, cfg = plan.arm, plan.dt, plan.cfg
+    n = arm.n_joints
+    fric, start_offset, sources, h0, noise = _draws(plan, seed, calibration_seed)
+    if x0 is None:
+        x0 = _initial_state(plan, start_offset, sources, h0)
     p = run_parameters(plan, fric, sources)
     inputs = plan.inputs
     if noise is not None:
@@ -357,7 +391,7 @@ def _execute(plan: _Plan, seed: int, calibration_seed: int | None) -> Simulation
         arm, cfg.link_length_error, seed if calibration_seed is None else calibration_seed
     )
     T_act = forward_kinematics(kin, q)
-    T_des = forward_kinematics(arm, plan.q_des)
+    T_des = plan.tool_des
     tool_err = 1e3 * np.linalg.norm(T_act[:, :3, 3] - T_des[:, :3, 3], axis=1)
     rot_err = _rotation_angle(T_des[:, :3, :3], T_act[:, :3, :3])
     return SimulationResult(
@@ -402,6 +436,8 @@ def _execute(plan: _Plan, seed: int, calibration_seed: int | None) -> Simulation
         kinematic_arm=kin,
         drive_train=dt,
         seed=int(seed),
+        tool_pose=T_act,
+        commanded_tool_pose=T_des,
     )
 
 
@@ -473,10 +509,11 @@ class _Task:
     seed: int
     calibration_seed: int
     reduce: Callable[[SimulationResult], Any] | None
+    x0: np.ndarray | None = None
 
 
 def _run_task(task: _Task) -> Any:
-    res = _execute(task.plan, task.seed, task.calibration_seed)
+    res = _execute(task.plan, task.seed, task.calibration_seed, task.x0)
     return res if task.reduce is None else task.reduce(res)
 
 
@@ -516,5 +553,15 @@ def simulate_batch(
     cfg = SimulationConfig() if config is None else config
     plan = _plan(arm, hardware, trajectory, gains, cfg, alpha, disturbance)
     cal = cfg.seed if cfg.calibration_seed is None else cfg.calibration_seed
-    tasks = [_Task(plan, s, cal, reduce) for s in run_seeds(cfg.seed, runs)]
+    seeds = run_seeds(cfg.seed, runs)
+    # the initial states of all runs in one vectorised pass (the gravity torques there
+    # are the costly part of a short run's set-up)
+    draws = [_draws(plan, s, cal) for s in seeds]
+    x0 = _initial_state(
+        plan,
+        np.array([d[1] for d in draws]),
+        {k: np.array([d[2][k] for d in draws]) for k in draws[0][2]},
+        np.array([d[3] for d in draws]),
+    )
+    tasks = [_Task(plan, s, cal, reduce, x0[r]) for r, s in enumerate(seeds)]
     return list(map_fn(_run_task, tasks))

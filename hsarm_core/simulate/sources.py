@@ -90,6 +90,14 @@ class ErrorSources:
         Standard deviation of the white reading noise (0: none).
     homing_repeatability : float [rad]
         Standard deviation of the per-run joint zero offset at the joint (0: none).
+    superset : bool
+        Build every source's term into the compiled plant, the run-time parameters
+        selecting them (zero amplitudes, and flags for the quantisation and the
+        efficiency map): one compiled plant serves every combination of sources (the
+        error budget runs each source alone and all together on it). The results are
+        those of the plant built for exactly the sources on, to rounding (a term that is
+        off adds an exact zero; without quantisation the reading is ``(N psi) / N``
+        instead of ``psi``).
     """
 
     hysteresis: bool = False
@@ -100,8 +108,12 @@ class ErrorSources:
     encoder_error_counts: float = 0.0
     sensor_noise_counts: float = 0.0
     homing_repeatability: float = 0.0
+    superset: bool = False
 
     def __post_init__(self) -> None:
+        for nm in ("hysteresis", "superset"):
+            if not isinstance(getattr(self, nm), bool):
+                raise ModelError(f"errors.{nm}: expected a bool, got {getattr(self, nm)!r}")
         if not isinstance(self.hysteresis, bool):
             raise ModelError(f"errors.hysteresis: expected a bool, got {self.hysteresis!r}")
         if self.drive_loss not in DRIVE_LOSSES:
@@ -110,7 +122,7 @@ class ErrorSources:
                 f"got {self.drive_loss!r}"
             )
         for f in fields(self):
-            if f.name in ("hysteresis", "drive_loss"):
+            if f.name in ("hysteresis", "drive_loss", "superset"):
                 continue
             v = getattr(self, f.name)
             if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
@@ -144,6 +156,8 @@ class ErrorSources:
 
     def structure_key(self) -> tuple[Any, ...]:
         """What changes the compiled plant: which terms exist (values are run-time inputs)."""
+        if self.superset:
+            return ("superset",)
         return (
             self.hysteresis,
             self.drive_loss,

@@ -17,10 +17,14 @@ The ``iso9283`` accuracy method of :func:`hsarm_core.validate.validate_design`
   (100 % and 50 %). AP and RP per pose (:func:`hsarm_core.iso9283.pose_test_result`),
   both as an external instrument sees the tool and as the source's own motor-side
   sensors saw it (docs/source.md §6.1: the **source method**);
-* **error budget**: the same pose test at the first speed with ``budget_cycles`` cycles,
-  once per error source alone and once with all on
-  (:func:`hsarm_core.simulate.budget.source_config`, :data:`~hsarm_core.simulate.budget.
-  SOURCES` with their parameters and references);
+* **error budget**: the same pose test at the first speed, once per error source alone
+  and once with all on (:func:`hsarm_core.simulate.budget.source_config`,
+  :data:`~hsarm_core.simulate.budget.SOURCES` with their parameters and references):
+  a random source alone with ``budget_cycles`` cycles; a systematic one alone with two
+  (alone it is deterministic: every cycle identical, RP = 0 exactly, AP from any one);
+  the ``all`` row is the pose test itself (``cycles`` cycles) when it runs every source.
+  Every run of the method goes through one compiled plant
+  (:attr:`~hsarm_core.simulate.ErrorSources.superset`);
 * **kinematic calibration** (:mod:`hsarm_core.calibration`): one arm built to a
   tolerance class (:func:`~hsarm_core.calibration.sample_built_arms`) measured at
   ``calibration_poses`` random configurations with measurement noise, identified by
@@ -164,10 +168,8 @@ class _Reading:
     band: float
 
     def __call__(self, res: SimulationResult) -> tuple[Any, np.ndarray]:
-        pose = EndReading(self.band)(res)
-        k = int(np.searchsorted(res.t, res.duration - res.config.hold_time - 1e-12))
-        k = min(k, res.t.size - 1)
-        return pose, forward_kinematics(res.arm, res.q_meas[k])[:3, 3]
+        pose = EndReading(self.band, unsettled=True)(res)
+        return pose, pose.unsettled_sensor_position
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -317,11 +319,13 @@ class AccuracyResult:
 
 
 def _sources_config(base: SimulationConfig, names: Sequence[str]) -> SimulationConfig:
+    """``base`` with exactly the sources ``names`` on, on the one compiled plant that
+    serves every combination (:attr:`~hsarm_core.simulate.ErrorSources.superset`)."""
     cfg = all_off(base)
     for s in SOURCES:
         if s.name in names:
             cfg = s.apply(cfg, 1.0)
-    return cfg
+    return cfg.replace(errors=cfg.errors.replace(superset=True))
 
 
 def _pose_test(
@@ -372,6 +376,8 @@ class _PathReading:
     """The attained tool positions from the start to the end of the hold (picklable)."""
 
     def __call__(self, res: SimulationResult) -> np.ndarray:
+        if res.tool_pose is not None:
+            return res.tool_pose[:, :3, 3].copy()
         return forward_kinematics(res.kinematic_arm, res.q)[:, :3, 3]
 
 
@@ -568,13 +574,19 @@ def iso9283_accuracy(
     budget: list[dict[str, Any]] = []
     if test.budget_cycles is not None:
         for j, src in enumerate((*SOURCES, None)):
-            names = SOURCE_NAMES if src is None else (src.name,)
-            t = run(
-                _sources_config(base, names),
-                test.speeds[0],
-                test.budget_cycles,
-                int(seed) * 1000 + 500 + 10 * j,
-            )
+            if src is None and set(test.sources) == set(SOURCE_NAMES):
+                t, cycles = tests[0], test.cycles  # 'all': the pose test itself
+            else:
+                names = SOURCE_NAMES if src is None else (src.name,)
+                # a systematic source alone is deterministic (every run identical, RP = 0
+                # exactly): two cycles show it; the random ones need the budget's cycles
+                cycles = 2 if src is not None and src.kind == "systematic" else test.budget_cycles
+                t = run(
+                    _sources_config(base, names),
+                    test.speeds[0],
+                    cycles,
+                    int(seed) * 1000 + 500 + 10 * j,
+                )
             budget.append(
                 {
                     "source": "all" if src is None else src.name,
@@ -587,7 +599,7 @@ def iso9283_accuracy(
                     "reference": "every source above at its nominal parameters"
                     if src is None
                     else src.reference,
-                    "cycles": test.budget_cycles,
+                    "cycles": cycles,
                     "speed_fraction": test.speeds[0],
                 }
             )
