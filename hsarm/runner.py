@@ -721,10 +721,7 @@ def _accuracy_test(spec: Any) -> tuple[Any, int]:
             poses=cal.poses,
         ),
     )
-    runs = 5 * (
-        test.cycles * len(test.speeds) + (len(SOURCE_NAMES) + 1) * (test.budget_cycles or 0)
-    )
-    return test, runs
+    return test, test.closed_loop_runs
 
 
 def _alternatives(run: _Run, chosen: hc.Arm) -> dict[str, Any]:

@@ -657,11 +657,13 @@ def study_size(spec: StudySpec, thesis_moves: int) -> StudySize:
         n_moves = thesis_moves if moves == "thesis" else len(moves)
         sims = n_moves * spec.validation.repetitions
         acc = spec.validation.accuracy
-        if acc.method == "iso9283":  # 5 poses per cycle; the budget: each source and 'all'
+        if acc.method == "iso9283":  # pose tests, path test, error budget
             from hsarm_core.simulate.budget import SOURCE_NAMES
+            from hsarm_core.validate.accuracy import accuracy_runs
 
-            batches = len(SOURCE_NAMES) + 1
-            sims += 5 * (acc.cycles * len(acc.speeds) + batches * (acc.budget_cycles or 0))
+            src = acc.error_sources
+            names = SOURCE_NAMES if src == "all" else () if src == "none" else tuple(src)
+            sims += accuracy_runs(acc.cycles, len(acc.speeds), acc.budget_cycles, names)
         sims *= 1 + len(spec.hardware_alternatives)
     return StudySize(points, points * (spec.solver.n_starts * enabled + pareto), sims)
 

@@ -111,13 +111,17 @@ hardware:
 # The source's validation (docs/source.md §6): minimum-time cubic moves at the Table 6.1
 # limits (motors 1-3 at 240 deg/s, the wrist at its limits) and a move to the test point
 # [0.3585, 0.3940, -0.0610] m, 1 kg payload, each repeated 30 times with the models' noise
-# for ISO 9283 pose accuracy and repeatability (hsarm_core.validate.thesis_moves).
+# for the end-point repeatability of each move (hsarm_core.validate.thesis_moves). Accuracy
+# and repeatability (accuracy_mm, repeatability_mm) come from the ISO 9283 pose test on the
+# largest test cube about the test point, every error source on, 30 cycles at 100 % and
+# 50 % speed, with the error budget and the kinematic calibration (hsarm_core.validate.accuracy).
 validation:
   payload_kg: 1.0
   repetitions: 30
   moves: thesis
   controller: {law: pid}
   noise: {quantization: true, friction_variation: 0.1, start_offset_counts: 2, calibration_error_mm: 0.0}
+  accuracy: {method: iso9283}
   duty_cycle: {dwell_s: 0.0, ambient_c: 40}
 
 executor: local

@@ -181,8 +181,42 @@ def test_study_size_counts_the_iso_runs():
     spec = load_study(SMALL_ISO)
     acc = spec.validation.accuracy
     plain = spec.validation.repetitions * len(spec.validation.moves)
-    budget = (len(SOURCE_NAMES) + 1) * acc.budget_cycles
-    assert study_size(spec, 4).simulations == plain + 5 * (acc.cycles * len(acc.speeds) + budget)
+    # the pose tests, the path test's 10 cycles, a random source alone with the budget's
+    # cycles, a systematic one with 2; the 'all' row is the pose test itself
+    random = sum(s.kind == "random" for s in SOURCES)
+    budget = random * acc.budget_cycles + (len(SOURCES) - random) * 2
+    iso = 5 * (acc.cycles * len(acc.speeds) + budget) + 10
+    assert study_size(spec, 4).simulations == plain + iso
+
+
+def test_the_run_count_is_what_the_method_simulates(thesis_setup):
+    """AccuracyTest.closed_loop_runs (the progress bar's total) counts the runs that go
+    through map_fn: every source and a subset (the 'all' row then runs on its own)."""
+    import hsarm_core as hc
+    from hsarm_core.simulate import SimulationConfig
+    from hsarm_core.validate import iso9283_accuracy
+
+    arm = hc.load_arm("thesis")
+    cfg = SimulationConfig(payload_kg=1.0, hold_time=0.3, seed=1)
+    for sources in (SOURCE_NAMES, ("homing", "quantization")):
+        test = AccuracyTest(
+            sources=sources, cycles=2, speeds=(1.0,), budget_cycles=3, calibration=None
+        )
+        calls = []
+
+        def counting(fn, tasks, calls=calls):
+            tasks = list(tasks)
+            calls.append(len(tasks))
+            return map(fn, tasks)
+
+        res = iso9283_accuracy(arm, thesis_setup.hardware, test, config=cfg, map_fn=counting)
+        assert sum(calls) == test.closed_loop_runs
+        assert [r["source"] for r in res.budget] == [*SOURCE_NAMES, "all"]
+        by = {r["source"]: r for r in res.budget}
+        for s in SOURCES:
+            assert by[s.name]["cycles"] == (2 if s.kind == "systematic" else 3)
+        if set(sources) == set(SOURCE_NAMES):
+            assert by["all"]["RP_mm"] == pytest.approx(1e3 * res.tests[0].external.repeatability)
 
 
 def test_unknown_source_names_raise_in_the_study(tmp_path):

@@ -206,6 +206,37 @@ def test_sources_off_reproduce_the_default_plant_exactly(arm, hw, traj, base):
     np.testing.assert_array_equal(a.q, b.q)
 
 
+@pytest.mark.parametrize(
+    "names", [(), ("quantization",), ("efficiency_map", "hysteresis"), SOURCE_NAMES]
+)
+def test_the_superset_plant_reproduces_the_plant_built_for_the_sources(arm, hw, traj, base, names):
+    """One compiled plant with every term, the run-time parameters selecting them
+    (ErrorSources.superset), runs what the plant built for exactly those sources runs;
+    (N psi) / N instead of psi is the only difference (rounding)."""
+    cfg = all_off(base)
+    for s in SOURCES:
+        if s.name in names:
+            cfg = s.apply(cfg, 1.0)
+    a = simulate_move(arm, hw, traj, config=cfg)
+    b = simulate_move(arm, hw, traj, config=cfg.replace(errors=cfg.errors.replace(superset=True)))
+    assert cfg.structure_key() != all_off(base).structure_key() or not names
+    assert b.config.errors.superset
+    np.testing.assert_allclose(b.q, a.q, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(b.q_meas, a.q_meas, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(b.current, a.current, rtol=1e-9, atol=1e-9)
+
+
+def test_the_superset_plant_is_one_compiled_plant(arm, hw, base):
+    from hsarm_core.simulate.plant import _plant_key
+
+    dt = DriveTrain.from_hardware(hw)
+    keys = set()
+    for name in (None, *SOURCE_NAMES, "all"):
+        cfg = source_config(name, base)
+        keys.add(_plant_key(arm, dt, cfg.replace(errors=cfg.errors.replace(superset=True))))
+    assert len(keys) == 1
+
+
 # ----------------------------------------------------------------- the budget
 
 

@@ -67,7 +67,13 @@ from ..simulate.budget import SOURCE_NAMES, SOURCES, EndReading, all_off
 from .moves import make_move
 from .reference import SOURCE_ACCURACY_MM, SOURCE_REPEATABILITY_MM, SOURCE_TEST_POINT
 
-__all__ = ["AccuracyResult", "AccuracyTest", "CalibrationTest", "iso9283_accuracy"]
+__all__ = [
+    "AccuracyResult",
+    "AccuracyTest",
+    "CalibrationTest",
+    "accuracy_runs",
+    "iso9283_accuracy",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -158,6 +164,25 @@ class AccuracyTest:
         object.__setattr__(self, "centre", c)
         object.__setattr__(self, "speeds", tuple(float(f) for f in self.speeds))
         object.__setattr__(self, "sources", tuple(self.sources))
+
+    @property
+    def closed_loop_runs(self) -> int:
+        """The closed-loop runs :func:`iso9283_accuracy` simulates (module notes)."""
+        return accuracy_runs(self.cycles, len(self.speeds), self.budget_cycles, self.sources)
+
+
+def accuracy_runs(
+    cycles: int, n_speeds: int, budget_cycles: int | None, sources: Sequence[str] = SOURCE_NAMES
+) -> int:
+    """The closed-loop runs of the ``iso9283`` method: the pose tests (5 poses per cycle,
+    every speed), the path test and the error budget (module notes)."""
+    runs = 5 * cycles * n_speeds + ISO_PATH_CYCLES
+    if budget_cycles is not None:
+        for src in SOURCES:
+            runs += 5 * (2 if src.kind == "systematic" else budget_cycles)
+        if set(sources) != set(SOURCE_NAMES):  # else the 'all' row is the pose test
+            runs += 5 * budget_cycles
+    return runs
 
 
 @dataclass(frozen=True, slots=True)
