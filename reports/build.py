@@ -27,6 +27,7 @@ from .data import OutputFolder, ReportInputError, load_output
 from .doc import Doc
 from .doc import html as markup
 from .figures import style as figure_style
+from .sections_accuracy import accuracy_section
 from .sections_design import (
     decoupling_section,
     design_section,
@@ -56,6 +57,7 @@ SECTIONS: tuple[tuple[str, str], ...] = (
     ("pareto", "Pareto fronts"),
     ("design", "The chosen design"),
     ("validation", "Validation"),
+    ("accuracy", "Accuracy and repeatability (ISO 9283)"),
     ("diagnostics", "Solver diagnostics"),
     ("findings", "Findings beyond the source"),
     ("provenance", "Provenance"),
@@ -72,6 +74,7 @@ _BUILDERS: tuple[Callable[..., None], ...] = (
     pareto_section,
     design_section,
     validation_section,
+    accuracy_section,
     diagnostics_section,
     findings_section,
 )

@@ -235,3 +235,54 @@ def test_unknown_source_names_raise_in_the_study(tmp_path):
 def test_unknown_source_names_raise():
     with pytest.raises(ModelError, match=r"accuracy\.error_sources: expected names of .*'nope'"):
         AccuracyTest(sources=("nope",))
+
+
+def test_the_report_shows_the_pose_results_the_budget_and_both_measurements(iso_run):
+    """reports.sections_accuracy: every number from the output folder's summary.json."""
+    from reports.data import load_output
+    from reports.doc import Doc
+    from reports.sections_accuracy import accuracy_section
+    from reports.units import fmt
+
+    summary, out = iso_run
+    doc = Doc()
+    accuracy_section(doc, load_output(out))
+    (sec,) = doc.sections
+    tables = [b for b in sec.blocks if b["kind"] == "table"]
+    figures = [b for b in sec.blocks if b["kind"] == "figure"]
+    assert len(tables) == 4 and len(figures) == 1  # poses, like with like, budget, calibration
+    v = summary["validation"]
+
+    def texts(table):
+        return [[str(c.text) for c in row] for row in table["rows"]]
+
+    poses = texts(tables[0])
+    n_speeds = len(v["iso9283"]["speeds"])
+    assert len(poses) == 6 * n_speeds  # P1-P5 and the worst pose, per speed
+    p2 = v["iso9283"]["speeds"][0]["poses"][1]
+    assert [poses[1][1], poses[1][2], poses[1][3]] == ["P2", fmt(p2["AP_mm"]), fmt(p2["RP_mm"])]
+    like = texts(tables[1])
+    assert like[1][1] == fmt(v["source_method"]["AP_mm"])
+    assert like[0][2] == fmt(v["iso9283"]["RP_mm"])
+    budget = texts(tables[2])
+    assert [r[0].replace("<wbr>", "") for r in budget] == [*SOURCE_NAMES, "all"]
+    for row, rec in zip(budget, v["error_budget"], strict=True):
+        assert row[1] == rec["kind"] and row[6] == fmt(rec["AP_mm"]) and row[7] == fmt(rec["RP_mm"])
+        if rec["reference"].startswith("estimate"):
+            assert row[3] == "estimate"
+    doc.render_figures()
+    assert figures[0]["uri"].startswith("data:image/png")
+
+
+def test_the_report_says_when_the_pose_test_did_not_run(tmp_path):
+    from reports.doc import Doc
+    from reports.sections_accuracy import accuracy_section
+
+    class Out:
+        summary = {"validation": {"accuracy_method": "end_points", "checks": []}}
+
+    doc = Doc()
+    accuracy_section(doc, Out())
+    (sec,) = doc.sections
+    assert [b["kind"] for b in sec.blocks] == ["note"]
+    assert "did not run" in str(sec.blocks[0]["html"])
