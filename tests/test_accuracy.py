@@ -279,7 +279,8 @@ def test_the_report_says_when_the_pose_test_did_not_run(tmp_path):
     from reports.sections_accuracy import accuracy_section
 
     class Out:
-        summary = {"validation": {"accuracy_method": "end_points", "checks": []}}
+        def __init__(self):
+            self.summary = {"validation": {"accuracy_method": "end_points", "checks": []}}
 
     doc = Doc()
     accuracy_section(doc, Out())
