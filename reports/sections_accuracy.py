@@ -124,15 +124,28 @@ def _pose_table(doc: Doc, sec: Section, iso: Mapping[str, Any]) -> None:
     )
     at, rt = iso.get("AT_mm"), iso.get("RT_mm")
     if isinstance(at, (int, float)):
+        abc = iso.get("AT_abc_rad"), iso.get("RT_abc_rad")
+        orient = (
+            html(
+                " Orientation (the small rotation from the commanded to the attained tool "
+                "orientation about the base x, y, z axes, interpolated at the crossing): "
+                "AT_a, AT_b, AT_c = {} mrad, RT_a, RT_b, RT_c = {} mrad.",
+                ", ".join(fmt(1e3 * float(v)) for v in abc[0]),
+                ", ".join(fmt(1e3 * float(v)) for v in abc[1]),
+            )
+            if all(isinstance(x, Sequence) and len(x) == 3 for x in abc)
+            else html(" The orientation components were not recorded.")
+        )
         sec.p(
             html(
                 "Path accuracy AT {} mm and path repeatability RT {} mm (ISO 9283 8.2, 8.3) "
-                "on the straight line P2–P4 at {} speed, from the attained paths' points "
-                "in the planes normal to the line at the commanded points (tables/"
-                "iso9283_path.csv); position only: the orientation is not evaluated.",
+                "on the straight line P2–P4 at {} speed, 10 cycles, from the attained paths' "
+                "points in the planes normal to the line at the commanded points (tables/"
+                "iso9283_path.csv).{}",
                 fmt(at),
                 fmt(rt),
                 f"{100 * float(iso.get('speed_fraction') or 1.0):.0f} %",
+                orient,
             )
         )
 

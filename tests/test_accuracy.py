@@ -63,6 +63,10 @@ def test_the_contract_keys(iso_run):
     assert {"AP_mm", "RP_mm", "AT_mm", "RT_mm", "cycles"} <= set(iso)
     assert iso["cycles"] == 3
     assert iso["AT_mm"] > 0 and iso["RT_mm"] > 0
+    # the path test's orientation components (ISO 9283 8.2, 8.3): a, b, c each
+    assert len(iso["AT_abc_rad"]) == 3 and len(iso["RT_abc_rad"]) == 3
+    assert all(x >= 0 for x in iso["AT_abc_rad"] + iso["RT_abc_rad"])
+    assert max(iso["RT_abc_rad"]) > 0
     # accuracy_mm and repeatability_mm are the ISO 9283 worst-pose AP and RP
     assert v["accuracy_mm"] == pytest.approx(iso["AP_mm"])
     assert v["repeatability_mm"] == pytest.approx(iso["RP_mm"])

@@ -13,7 +13,9 @@ from hsarm_core.iso9283 import (
     ISO_POSE_CYCLES,
     TOOL_DOWN,
     barycentre,
+    corresponding_orientations,
     corresponding_points,
+    corresponding_samples,
     cube_corners,
     cube_test_positions,
     distance_statistics,
@@ -332,6 +334,68 @@ def test_corresponding_points_on_a_tilted_line():
     assert st.accuracy == pytest.approx(4.5e-5, rel=1e-9) and st.accuracy_index == 20
     with pytest.raises(ModelError, match="does not cross"):
         corresponding_points(attained[:5], c)
+
+
+def _rz(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _rx(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def test_path_orientation_statistics_by_hand():
+    # Commanded orientation the identity at both points; three attained paths.
+    #   at c_1: rotations about z by 1, 2, 6 mrad -> c_bar = 3 mrad, S_c = sqrt((4+1+9)/2)
+    #           = sqrt(7) mrad; about x and y nothing
+    #   at c_2: about x by 4 mrad in every path -> a_bar = 4 mrad, S_a = 0
+    #   AT_abc = (4, 0, 3) mrad; RT_abc = (0, 0, 3 sqrt 7) mrad
+    mrad = 1e-3
+    c = np.array([[0.0, 0, 0], [1e-3, 0, 0]])
+    paths = np.stack([c, c, c])
+    R = np.empty((3, 2, 3, 3))
+    for j, a in enumerate((1.0, 2.0, 6.0)):
+        R[j, 0] = _rz(a * mrad)
+        R[j, 1] = _rx(4 * mrad)
+    st = path_statistics(paths, c, attained_orientations=R, commanded_orientations=np.eye(3))
+    np.testing.assert_allclose(
+        st.orientation_accuracy, mrad * np.array([4.0, 0.0, 3.0]), atol=1e-15
+    )
+    np.testing.assert_allclose(
+        st.orientation_repeatability, mrad * np.array([0.0, 0.0, 3 * np.sqrt(7.0)]), atol=1e-12
+    )
+    d = st.to_dict()
+    assert d["AT_abc_rad"] == pytest.approx([4 * mrad, 0.0, 3 * mrad])
+    # a commanded orientation turned by 4 mrad about x at c_2 takes that angle out
+    Rc = np.stack([np.eye(3), _rx(4 * mrad)])
+    st2 = path_statistics(paths, c, attained_orientations=R, commanded_orientations=Rc)
+    np.testing.assert_allclose(
+        st2.orientation_accuracy, mrad * np.array([0.0, 0.0, 3.0]), atol=1e-12
+    )
+    assert path_statistics(paths, c).orientation_accuracy is None
+    with pytest.raises(ModelError, match="commanded_orientations"):
+        path_statistics(paths, c, attained_orientations=R)
+
+
+def test_corresponding_orientations_interpolate_at_the_crossing():
+    # An attained path along x through samples at x = 0, 1, 2 mm, turning about z at a
+    # constant rate, 10 mrad per sample. The normal plane at x = 1.25 mm cuts segment 1 a
+    # quarter of the way: the orientation there is a rotation of 12.5 mrad about z.
+    x = 1e-3 * np.array([0.0, 1.0, 2.0])
+    attained = np.stack([x, np.zeros(3), np.zeros(3)], axis=1)
+    rots = np.stack([_rz(10e-3 * k) for k in range(3)])
+    c = np.array([[0.25e-3, 0, 0], [1.25e-3, 0, 0]])
+    pts, seg, frac = corresponding_samples(attained, c)
+    np.testing.assert_allclose(pts, c, atol=1e-15)
+    assert seg.tolist() == [0, 1]
+    np.testing.assert_allclose(frac, [0.25, 0.25])
+    got = corresponding_orientations(rots, seg, frac)
+    np.testing.assert_allclose(got[0], _rz(2.5e-3), atol=1e-14)
+    np.testing.assert_allclose(got[1], _rz(12.5e-3), atol=1e-14)
+    with pytest.raises(ModelError, match="segment"):
+        corresponding_orientations(rots, np.array([2]), np.array([0.5]))
 
 
 def test_pose_test_result_by_hand():

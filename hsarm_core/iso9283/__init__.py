@@ -26,7 +26,9 @@ The rest of the procedure ([iso9283]; clause numbers of ISO 9283:1998):
 * :func:`path_statistics`: path accuracy ``AT_p`` and repeatability ``RT_p`` from ``n``
   attained paths sampled at corresponding points (8.2, 8.3), with
   :func:`corresponding_points` (the intersections with the planes normal to the
-  commanded path) and :func:`linear_test_path` (the straight line on the diagonal plane,
+  commanded path; :func:`corresponding_samples` where they lie, and
+  :func:`corresponding_orientations` the attained orientation there for the orientation
+  components ``AT_a``, ``AT_b``, ``AT_c``, ``RT_a``, ...) and :func:`linear_test_path` (the straight line on the diagonal plane,
   6.8).
 
 The standard's text was not at hand (only its table of contents, which gives the clause
@@ -45,7 +47,14 @@ from .cube import (
     cube_test_positions,
     largest_workspace_cube,
 )
-from .path import PathStatistics, corresponding_points, linear_test_path, path_statistics
+from .path import (
+    PathStatistics,
+    corresponding_orientations,
+    corresponding_points,
+    corresponding_samples,
+    linear_test_path,
+    path_statistics,
+)
 from .pose import (
     PoseStatistics,
     barycentre,
@@ -70,7 +79,9 @@ __all__ = [
     "PoseTestResult",
     "WorkspaceCube",
     "barycentre",
+    "corresponding_orientations",
     "corresponding_points",
+    "corresponding_samples",
     "cube_configurations",
     "cube_corners",
     "cube_test_positions",

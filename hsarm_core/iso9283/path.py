@@ -10,7 +10,14 @@ import numpy as np
 from ..errors import ModelError
 from .pose import _points
 
-__all__ = ["PathStatistics", "corresponding_points", "linear_test_path", "path_statistics"]
+__all__ = [
+    "PathStatistics",
+    "corresponding_orientations",
+    "corresponding_points",
+    "corresponding_samples",
+    "linear_test_path",
+    "path_statistics",
+]
 
 
 def linear_test_path(test_positions: Any, points: int = 101) -> np.ndarray:
@@ -52,6 +59,16 @@ def _tangents(c: np.ndarray) -> np.ndarray:
 def corresponding_points(attained: Any, commanded: Any) -> np.ndarray:
     """Points of an attained path corresponding to the commanded points (ISO 9283:1998, 8.2).
 
+    :func:`corresponding_samples` without where they lie on the attained polyline.
+    """
+    return corresponding_samples(attained, commanded)[0]
+
+
+def corresponding_samples(
+    attained: Any, commanded: Any
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Points of an attained path corresponding to the commanded points (ISO 9283:1998, 8.2).
+
     The standard compares a commanded and an attained path in planes normal to the
     commanded path [iso9283]: the point of attained path corresponding to commanded point
     ``c_i`` is where the attained path crosses the plane through ``c_i`` normal to the
@@ -67,7 +84,13 @@ def corresponding_points(attained: Any, commanded: Any) -> np.ndarray:
 
     Returns
     -------
-    ndarray, shape (m, 3) [m]
+    points : ndarray, shape (m, 3) [m]
+    segment : ndarray of int, shape (m,)
+        The attained path's segment ``k`` (between samples ``k`` and ``k + 1``) of each
+        crossing.
+    fraction : ndarray, shape (m,)
+        Where on the segment, 0 at sample ``k``, 1 at ``k + 1`` (what
+        :func:`corresponding_orientations` interpolates with).
 
     Raises
     ------
@@ -92,7 +115,42 @@ def corresponding_points(attained: Any, commanded: Any) -> np.ndarray:
             f"attained: the path does not cross the plane normal to the commanded path at "
             f"commanded point {int(missing[0])} (of {c.shape[0]})"
         )
-    return pts[np.arange(c.shape[0]), best]
+    rows = np.arange(c.shape[0])
+    return pts[rows, best], best, f[rows, best]
+
+
+def corresponding_orientations(rotations: Any, segment: Any, fraction: Any) -> np.ndarray:
+    """The attained orientations at the corresponding points (ISO 9283:1998, 8.2).
+
+    The orientation of the attained path where it crosses a commanded point's normal
+    plane: between the samples ``k`` and ``k + 1`` of the crossing
+    (:func:`corresponding_samples`), ``R_k exp(f log(R_k^T R_(k+1)))``, the rotation
+    interpolated at constant rate about one axis (spherical linear interpolation).
+
+    Parameters
+    ----------
+    rotations : ndarray, shape (k, 3, 3) or (k, 4, 4)
+        The attained orientations at the samples of the path.
+    segment : ndarray of int, shape (m,)
+    fraction : ndarray, shape (m,)
+
+    Returns
+    -------
+    ndarray, shape (m, 3, 3)
+    """
+    from scipy.spatial.transform import Rotation  # local: scipy.spatial is slow to import
+
+    R = np.asarray(rotations, dtype=float)
+    if R.ndim != 3 or R.shape[1:] not in ((3, 3), (4, 4)):
+        raise ModelError(f"rotations: expected shape (k, 3, 3) or (k, 4, 4), got {R.shape}")
+    R = R[:, :3, :3]
+    k = np.asarray(segment, dtype=int)
+    f = np.asarray(fraction, dtype=float)
+    if k.shape != f.shape or k.ndim != 1 or np.any(k < 0) or np.any(k + 1 >= R.shape[0]):
+        raise ModelError("segment, fraction: expected matching (m,) arrays of path segments")
+    r0 = Rotation.from_matrix(R[k])
+    step = (r0.inv() * Rotation.from_matrix(R[k + 1])).as_rotvec()
+    return (r0 * Rotation.from_rotvec(f[:, None] * step)).as_matrix()
 
 
 @dataclass(frozen=True, slots=True)
@@ -118,6 +176,11 @@ class PathStatistics:
         ``RT_p = max_i RT_i``.
     accuracy_index, repeatability_index : int
         The commanded points where the maxima occur.
+    orientation_accuracy : ndarray, shape (3,) [rad] or None
+        ``(AT_a, AT_b, AT_c)``: per angle, ``max_i |a_bar_i - a_ci|`` (when orientations
+        were given; the angles as in :func:`~hsarm_core.iso9283.orientation_deviations`).
+    orientation_repeatability : ndarray, shape (3,) [rad] or None
+        ``(RT_a, RT_b, RT_c)``: per angle, ``max_i 3 S_a_i``.
     """
 
     n: int
@@ -131,13 +194,15 @@ class PathStatistics:
     repeatability: float
     accuracy_index: int
     repeatability_index: int
+    orientation_accuracy: np.ndarray | None = None
+    orientation_repeatability: np.ndarray | None = None
 
     def to_dict(self, unit: str = "mm") -> dict[str, Any]:
         """Plain numbers for JSON, lengths in ``'mm'`` or ``'m'``."""
         if unit not in ("mm", "m"):
             raise ModelError(f"unit: expected 'mm' or 'm', got {unit!r}")
         k = 1e3 if unit == "mm" else 1.0
-        return {
+        out: dict[str, Any] = {
             "n": self.n,
             "points": int(self.commanded.shape[0]),
             f"AT_{unit}": k * self.accuracy,
@@ -145,9 +210,19 @@ class PathStatistics:
             f"AT_at_{unit}": (k * self.commanded[self.accuracy_index]).tolist(),
             f"RT_at_{unit}": (k * self.commanded[self.repeatability_index]).tolist(),
         }
+        if self.orientation_accuracy is not None:
+            out["AT_abc_rad"] = self.orientation_accuracy.tolist()
+            out["RT_abc_rad"] = self.orientation_repeatability.tolist()  # type: ignore[union-attr]
+        return out
 
 
-def path_statistics(attained: Any, commanded: Any) -> PathStatistics:
+def path_statistics(
+    attained: Any,
+    commanded: Any,
+    *,
+    attained_orientations: Any = None,
+    commanded_orientations: Any = None,
+) -> PathStatistics:
     """Path accuracy ``AT_p`` and repeatability ``RT_p`` (ISO 9283:1998, 8.2, 8.3).
 
     For ``n`` attained paths sampled at points corresponding to the ``m`` commanded
@@ -158,13 +233,23 @@ def path_statistics(attained: Any, commanded: Any) -> PathStatistics:
     * ``AT_p = max_i |x_bar_i - c_i|``;
     * ``l_ij = |x_ij - x_bar_i|``, ``l_bar_i = (1/n) sum_j l_ij``,
       ``S_l_i = sqrt(sum_j (l_ij - l_bar_i)^2 / (n - 1))``;
-    * ``RT_p = max_i (l_bar_i + 3 S_l_i)``.
+    * ``RT_p = max_i (l_bar_i + 3 S_l_i)``;
+    * with orientations, per angle ``a`` (``b``, ``c``) of the deviation of the attained
+      from the commanded orientation (:func:`~hsarm_core.iso9283.orientation_deviations`),
+      ``AT_a = max_i |a_bar_i - a_ci|`` and ``RT_a = max_i 3 S_a_i``,
+      ``S_a_i = sqrt(sum_j (a_ij - a_bar_i)^2 / (n - 1))``.
 
     Parameters
     ----------
     attained : ndarray, shape (n, m, 3) [m]
         n >= 2 attained paths at the corresponding points.
     commanded : ndarray, shape (m, 3) [m]
+    attained_orientations : ndarray, shape (n, m, 3, 3), optional
+        The attained orientations at the corresponding points
+        (:func:`corresponding_orientations`).
+    commanded_orientations : ndarray, shape (m, 3, 3) or (3, 3), optional
+        The commanded orientation at each commanded point (or one for all); needed with
+        ``attained_orientations``.
 
     Returns
     -------
@@ -194,6 +279,9 @@ def path_statistics(attained: Any, commanded: Any) -> PathStatistics:
     s = np.sqrt(np.sum((lij - lbar) ** 2, axis=0) / (n - 1))
     rt = lbar + 3.0 * s
     ia, ir = int(np.argmax(dev)), int(np.argmax(rt))
+    oa = orp = None
+    if attained_orientations is not None:
+        oa, orp = _orientation_statistics(attained_orientations, commanded_orientations, n, c)
     return PathStatistics(
         n=n,
         commanded=c,
@@ -206,4 +294,33 @@ def path_statistics(attained: Any, commanded: Any) -> PathStatistics:
         repeatability=float(rt[ir]),
         accuracy_index=ia,
         repeatability_index=ir,
+        orientation_accuracy=oa,
+        orientation_repeatability=orp,
     )
+
+
+def _orientation_statistics(
+    attained: Any, commanded: Any, n: int, c: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(AT_a, AT_b, AT_c)`` and ``(RT_a, RT_b, RT_c)`` [rad] (:func:`path_statistics`)."""
+    from .pose import orientation_deviations
+
+    m = c.shape[0]
+    Ra = np.asarray(attained, dtype=float)
+    if Ra.shape != (n, m, 3, 3) or not np.all(np.isfinite(Ra)):
+        raise ModelError(
+            f"attained_orientations: expected shape ({n}, {m}, 3, 3), finite, got {Ra.shape}"
+        )
+    if commanded is None:
+        raise ModelError("commanded_orientations: needed with attained_orientations")
+    Rc = np.asarray(commanded, dtype=float)
+    if Rc.shape == (3, 3):
+        Rc = np.broadcast_to(Rc, (m, 3, 3))
+    if Rc.shape != (m, 3, 3):
+        raise ModelError(
+            f"commanded_orientations: expected shape ({m}, 3, 3) or (3, 3), got {Rc.shape}"
+        )
+    dev = np.stack([orientation_deviations(Ra[:, i], Rc[i]) for i in range(m)], axis=1)
+    bar = dev.mean(axis=0)  # (m, 3)
+    s = dev.std(axis=0, ddof=1)
+    return np.max(np.abs(bar), axis=0), np.max(3.0 * s, axis=0)

@@ -57,7 +57,8 @@ class PoseTestResult:
         Per pose: ``name``, ``position_m``, ``AP_mm``, ``RP_mm`` and, when transients were
         recorded, the mean over the recorded approaches of ``stabilisation_time_s`` and
         ``overshoot_mm`` (their maxima beside them); overall: the worst pose's ``AP_mm`` and
-        ``RP_mm``, ``AT_mm`` and ``RT_mm`` (None without a path test) and ``cycles``.
+        ``RP_mm``, ``AT_mm`` and ``RT_mm`` (None without a path test) and ``cycles``;
+        with the path test's orientations ``AT_abc_rad`` and ``RT_abc_rad``.
         """
         poses = []
         for i, (nm, st) in enumerate(zip(self.names, self.statistics, strict=True)):
@@ -82,7 +83,7 @@ class PoseTestResult:
                 row["AP_abc_rad"] = st.orientation_accuracy.tolist()
                 row["RP_abc_rad"] = st.orientation_repeatability.tolist()  # type: ignore[union-attr]
             poses.append(row)
-        return {
+        out = {
             "poses": poses,
             "AP_mm": 1e3 * self.accuracy,
             "RP_mm": 1e3 * self.repeatability,
@@ -90,6 +91,10 @@ class PoseTestResult:
             "RT_mm": None if self.path is None else 1e3 * self.path.repeatability,
             "cycles": self.cycles,
         }
+        if self.path is not None and self.path.orientation_accuracy is not None:
+            out["AT_abc_rad"] = self.path.orientation_accuracy.tolist()
+            out["RT_abc_rad"] = self.path.orientation_repeatability.tolist()  # type: ignore[union-attr]
+        return out
 
 
 def pose_test_result(

@@ -52,7 +52,8 @@ from ..iso9283 import (
     PathStatistics,
     PoseStatistics,
     PoseTestResult,
-    corresponding_points,
+    corresponding_orientations,
+    corresponding_samples,
     cube_configurations,
     largest_workspace_cube,
     linear_test_path,
@@ -398,12 +399,12 @@ def _pose_test(
 
 @dataclass(frozen=True, slots=True)
 class _PathReading:
-    """The attained tool positions from the start to the end of the hold (picklable)."""
+    """The attained tool poses from the start to the end of the hold (picklable)."""
 
     def __call__(self, res: SimulationResult) -> np.ndarray:
         if res.tool_pose is not None:
-            return res.tool_pose[:, :3, 3].copy()
-        return forward_kinematics(res.kinematic_arm, res.q)[:, :3, 3]
+            return res.tool_pose.copy()
+        return forward_kinematics(res.kinematic_arm, res.q)
 
 
 #: Commanded points of the path test on the line P2 - P4.
@@ -427,9 +428,11 @@ def _path_test(
     commanded points, each a via point of a joint-space cubic spline (the cube's IK
     branch) retimed to ``speed`` of the joint limits; :data:`~hsarm_core.iso9283.
     ISO_PATH_CYCLES` runs; the attained path's points corresponding to the commanded
-    ones (:func:`hsarm_core.iso9283.corresponding_points`), the two end points left out
-    (the start offset may put the tool beyond the first normal plane). Returns the
-    statistics and the corresponding points, shape (cycles, m, 3) [m].
+    ones (:func:`hsarm_core.iso9283.corresponding_samples`), the two end points left out
+    (the start offset may put the tool beyond the first normal plane), and the attained
+    orientations there (:func:`~hsarm_core.iso9283.corresponding_orientations`) against
+    the cube's commanded orientation for ``AT_a`` ... ``RT_c``. Returns the statistics
+    and the corresponding points, shape (cycles, m, 3) [m].
     """
     from ..ik import inverse_kinematics_batch
     from ..trajectory import spline, time_scale
@@ -455,8 +458,18 @@ def _path_test(
         reduce=_PathReading(),
     )
     inner = c[1:-1]
-    points = np.array([corresponding_points(p, inner) for p in paths])
-    return path_statistics(points, inner), points
+    found = [corresponding_samples(p[:, :3, 3], inner) for p in paths]
+    points = np.array([f[0] for f in found])
+    rot = np.array(
+        [corresponding_orientations(p, f[1], f[2]) for p, f in zip(paths, found, strict=True)]
+    )
+    stats = path_statistics(
+        points,
+        inner,
+        attained_orientations=rot,
+        commanded_orientations=cube.orientation,
+    )
+    return stats, points
 
 
 #: Built arms of the tolerance Monte Carlo beside the calibration.
