@@ -39,7 +39,11 @@ length tolerance, every zero offset (and optionally twist) within an angle toler
 normal (the tolerance is ``sigmas`` standard deviations) or uniform (the tolerance is the
 half-width). The Monte Carlo evaluates K built arms at once (batched over the parameter
 vectors) at the commanded joint angles of the ISO 9283 poses: the position error of an
-uncalibrated built arm driven by the nominal model is ``p_built(q) - p_nominal(q)``.
+uncalibrated built arm driven by the nominal model is ``p_built(q) - p_nominal(q)``. An
+arm with a five-bar drive also has the lengths of its closed loop toleranced (crank,
+coupler and the forearm's lever, :class:`FiveBarLoop`, tolerance ``linkage``): a built
+loop that is no longer a parallelogram turns the forearm for a given crank angle by the
+closed-form angle of :meth:`FiveBarLoop.joint_error`, added to that joint's commanded angle.
 
 Units: SI inside (m, rad); mm and deg only in :meth:`to_dict` and the ``from_mm_deg``
 constructor.
@@ -68,6 +72,7 @@ from .kinematic_parameters import (
 
 __all__ = [
     "CalibrationResult",
+    "FiveBarLoop",
     "Identifiability",
     "ToleranceClass",
     "ToleranceMonteCarlo",
@@ -75,10 +80,12 @@ __all__ = [
     "as_built_arm",
     "calibrate",
     "calibration_names",
+    "five_bar_loop",
     "identifiability",
     "measure_positions",
     "random_configurations",
     "sample_built_arms",
+    "sample_loop_lengths",
     "tolerance_monte_carlo",
 ]
 
@@ -591,6 +598,9 @@ class ToleranceClass:
     sigmas : float
         Standard deviations per tolerance of the normal distribution (3: the tolerance
         holds 99.7 % of the parts).
+    linkage : float [m] or None
+        Tolerance ``+-`` of the lengths of a five-bar drive's closed loop (crank, coupler
+        and the forearm's lever, :class:`FiveBarLoop`); None: ``length``.
     """
 
     length: float
@@ -598,9 +608,12 @@ class ToleranceClass:
     twist: float = 0.0
     distribution: Distribution = "normal"
     sigmas: float = 3.0
+    linkage: float | None = None
 
     def __post_init__(self) -> None:
-        for nm in ("length", "offset", "twist"):
+        if self.linkage is None:
+            object.__setattr__(self, "linkage", float(self.length))
+        for nm in ("length", "offset", "twist", "linkage"):
             x = float(getattr(self, nm))
             if not np.isfinite(x) or x < 0:
                 raise ModelError(f"tolerance.{nm}: must be >= 0, got {getattr(self, nm)!r}")
@@ -637,6 +650,7 @@ class ToleranceClass:
             "twist_deg": math.degrees(self.twist),
             "distribution": self.distribution,
             "sigmas": self.sigmas,
+            "linkage_length_mm": 1e3 * float(self.linkage),  # type: ignore[arg-type]
         }
 
 
@@ -669,6 +683,136 @@ def sample_built_arms(
     return model.nominal + dev
 
 
+@dataclass(frozen=True, slots=True)
+class FiveBarLoop:
+    """The closed loop of a five-bar drive, read from the arm: a planar four-bar.
+
+    The upper arm (ground, length ``g`` = the DH ``a`` of the joint whose link carries the
+    lever) from the shoulder O to the elbow E; the crank (length ``a``) pivoted at O and
+    driven by its motor; the coupler (length ``b``) from the crank's end A to the lever's
+    end B; the forearm's lever (length ``c``) from E. All four axes are parallel to the
+    upper arm's z axis. Nominally a parallelogram (``a = c``, ``b = g``): the lever stays
+    parallel to the crank, which is what the arm's linear actuator map assumes
+    (``theta3 = phi3 - phi2 + const``). Built lengths that break the parallelogram turn
+    the lever, and with it the forearm, by :meth:`joint_error` for a given crank angle.
+
+    Attributes
+    ----------
+    joint : int
+        Index of the DH joint the loop's error turns (the lever's link).
+    crank, coupler, lever : float [m]
+        Nominal ``a``, ``b``, ``c``.
+    ground_parameter : str
+        Name of ``g`` in :func:`~hsarm_core.kinematic_parameters.kinematic_parameters`.
+    """
+
+    joint: int
+    crank: float
+    coupler: float
+    lever: float
+    ground_parameter: str
+    _frames: tuple[int, int, int] = (0, 0, 0)  # crank parent, coupler frame, lever link
+    _point_b: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def geometry(self, arm: Arm, q: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """At nominal joint angles ``q`` (M, n): in the upper arm's plane (its frame's x,
+        y), the unit directions of the crank (O to A), of the upper arm (O to E) and of
+        the lever (E to B), each shape (M, 2)."""
+        from .kinematics import frame_transforms
+
+        T = frame_transforms(arm, np.atleast_2d(np.asarray(q, dtype=float)))
+        i2, ic, il = self._frames
+        R2, o = T[:, i2, :3, :3], T[:, i2, :3, 3]
+        pA = T[:, ic, :3, 3]
+        pE = T[:, il, :3, 3]
+        pB = pE + np.einsum("mij,j->mi", T[:, il, :3, :3], np.asarray(self._point_b))
+
+        def local(v: np.ndarray) -> np.ndarray:
+            w = np.einsum("mji,mj->mi", R2, v)[:, :2]  # R2^T v, in-plane part
+            return w / np.linalg.norm(w, axis=1, keepdims=True)
+
+        return local(pA - o), local(pE - o), local(pB - pE)
+
+    def joint_error(
+        self,
+        directions: tuple[np.ndarray, np.ndarray, np.ndarray],
+        crank: Any,
+        coupler: Any,
+        lever: Any,
+        ground: Any,
+    ) -> np.ndarray:
+        """The lever's (the joint's) angle error for built lengths, closed form [rad].
+
+        ``directions`` from :meth:`geometry` (M poses); the lengths [m], shape (K,) or
+        scalars. With ``A = a u_crank``, ``E = g u_arm`` the loop closes where
+        ``|E + c u(psi) - A| = b``: for ``D = E - A = |D| u(delta)``,
+        ``cos(psi - delta) = (b^2 - |D|^2 - c^2) / (2 c |D|)``, the branch nearest the
+        nominal lever direction. Returns ``psi - psi_nominal``, shape (K, M).
+        """
+        uc, ua, ul = directions
+        a, b, c, g = (
+            np.atleast_1d(np.asarray(x, dtype=float))[:, None]
+            for x in (crank, coupler, lever, ground)
+        )
+        D = g[..., None] * ua[None] - a[..., None] * uc[None]  # (K, M, 2)
+        dn = np.linalg.norm(D, axis=2)
+        delta = np.arctan2(D[..., 1], D[..., 0])
+        cos = (b**2 - dn**2 - c**2) / (2.0 * c * dn)
+        if np.any(np.abs(cos) > 1.0):
+            raise ModelError("five-bar loop: the built lengths do not close the loop")
+        psi0 = np.arctan2(ul[:, 1], ul[:, 0])[None]
+        half = np.arccos(cos)
+        err = [np.angle(np.exp(1j * (delta + sgn * half - psi0))) for sgn in (1.0, -1.0)]
+        return np.where(np.abs(err[0]) <= np.abs(err[1]), err[0], err[1])
+
+
+def five_bar_loop(arm: Arm) -> FiveBarLoop | None:
+    """The :class:`FiveBarLoop` of an arm whose drive has one loop closure between a
+    coupler (a drive frame on a drive frame on a DH link) and a DH link; None otherwise
+    (a serial arm; a six-bar's two loops are not toleranced)."""
+    d = arm.drive
+    if d is None or len(d.loop_closures) != 1:
+        return None
+    lc = d.loop_closures[0]
+    frames = {f.name: f for f in d.frames}
+    dh_names = [f"link{i + 1}" for i in range(arm.n_joints)]
+    coupler = frames.get(lc.frame_a)
+    crank = frames.get(coupler.parent) if coupler is not None else None
+    if crank is None or crank.parent not in dh_names or lc.frame_b not in dh_names:
+        return None
+    j = dh_names.index(lc.frame_b)
+    if dh_names.index(crank.parent) != j - 1:
+        return None
+    return FiveBarLoop(
+        joint=j,
+        crank=float(np.linalg.norm(coupler.xyz)),
+        coupler=float(np.linalg.norm(lc.point_a)),
+        lever=float(np.linalg.norm(lc.point_b)),
+        ground_parameter=f"dh[{j}].a",
+        _frames=(
+            arm.frame_index(crank.parent),
+            arm.frame_index(coupler.name),
+            arm.frame_index(lc.frame_b),
+        ),
+        _point_b=tuple(float(x) for x in lc.point_b),  # type: ignore[arg-type]
+    )
+
+
+def sample_loop_lengths(
+    loop: FiveBarLoop, tolerance: ToleranceClass, count: int, seed: int | None = 0
+) -> np.ndarray:
+    """Built crank, coupler and lever lengths of ``count`` arms, shape (count, 3) [m]
+    (seeded; a stream of its own, so the DH parameters of :func:`sample_built_arms`
+    with the same seed are the same with or without the loop)."""
+    t = float(tolerance.linkage)  # type: ignore[arg-type]
+    rng = np.random.default_rng(None if seed is None else [int(seed), 1])
+    if tolerance.distribution == "normal":
+        dev = rng.standard_normal((int(count), 3)) * (t / tolerance.sigmas)
+    else:
+        dev = rng.uniform(-1.0, 1.0, (int(count), 3)) * t
+    return np.array([loop.crank, loop.coupler, loop.lever]) + dev
+
+
 def as_built_arm(arm: Arm, tolerance: ToleranceClass, seed: int | None = 0) -> Arm:
     """One "as-built" :class:`Arm` drawn from a tolerance class (seeded).
 
@@ -676,7 +820,9 @@ def as_built_arm(arm: Arm, tolerance: ToleranceClass, seed: int | None = 0) -> A
     arm of :func:`tolerance_monte_carlo` with that seed.
 
     See :func:`hsarm_core.kinematic_parameters.arm_from_parameters` for what happens to
-    a parallel drive.
+    a parallel drive. The errors of a five-bar's closed loop, which a DH chain cannot
+    carry, are not in it: :func:`tolerance_monte_carlo` adds the loop's joint error
+    (:meth:`FiveBarLoop.joint_error`) to the commanded angles.
     """
     model = kinematic_parameters(arm)
     return arm_from_parameters(model, sample_built_arms(model, tolerance, 1, seed)[0])
@@ -698,6 +844,9 @@ class ToleranceMonteCarlo:
         ``|errors|``: the AP of each built arm at each pose (no random error).
     worst : ndarray, shape (K,) [m]
         Worst-pose AP of each built arm.
+    loop : bool
+        Whether the lengths of a five-bar drive's closed loop were toleranced too
+        (:class:`FiveBarLoop`).
     """
 
     tolerance: ToleranceClass
@@ -706,6 +855,7 @@ class ToleranceMonteCarlo:
     errors: np.ndarray
     ap: np.ndarray
     worst: np.ndarray
+    loop: bool = False
 
     @property
     def count(self) -> int:
@@ -725,6 +875,7 @@ class ToleranceMonteCarlo:
             "AP_p95_mm": 1e3 * self.percentile(95),
             "AP_max_mm": 1e3 * float(self.worst.max()),
             "AP_mean_per_pose_mm": (1e3 * self.ap.mean(axis=0)).tolist(),
+            "five_bar_loop_toleranced": self.loop,
         }
 
 
@@ -775,9 +926,20 @@ def tolerance_monte_carlo(
         raise ModelError(f"block: expected an integer >= 1, got {block!r}")
     values = sample_built_arms(model, tolerance, count, seed)
     nominal = tool_positions(model, model.nominal, qq)
+    loop = five_bar_loop(arm)
+    dq = None
+    if loop is not None:
+        lengths = sample_loop_lengths(loop, tolerance, values.shape[0], seed)
+        g = values[:, model.index(loop.ground_parameter)]
+        dq = loop.joint_error(loop.geometry(arm, qq), *lengths.T, g)  # (K, M)
     errors = np.empty((values.shape[0], qq.shape[0], 3))
     for s in range(0, values.shape[0], int(block)):
         rows = slice(s, min(s + int(block), values.shape[0]))
-        errors[rows] = tool_positions(model, values[rows], qq) - nominal
+        if dq is None:
+            errors[rows] = tool_positions(model, values[rows], qq) - nominal
+        else:
+            q_built = np.repeat(qq[None], rows.stop - rows.start, axis=0)
+            q_built[..., loop.joint] += dq[rows]  # type: ignore[union-attr]
+            errors[rows] = tool_positions(model, values[rows], q_built) - nominal
     ap = np.linalg.norm(errors, axis=2)
-    return ToleranceMonteCarlo(tolerance, seed, qq, errors, ap, ap.max(axis=1))
+    return ToleranceMonteCarlo(tolerance, seed, qq, errors, ap, ap.max(axis=1), loop is not None)

@@ -436,11 +436,20 @@ def _calibration(doc: Doc, sec: Section, cal: Any) -> None:
     sec.p(
         html(
             "The identification Jacobian's condition number is {} (columns scaled); not "
-            "identifiable from tool positions (fixed at nominal): {}. What it leaves out: the "
-            "errors of the five-bar's crank and coupler lengths (the closed loop), link "
-            "deflection, and the homing repeatability, which moves the zero at every "
+            "identifiable from tool positions (fixed at nominal): {}. The built arms of the "
+            "Monte Carlo {}. What the calibration leaves out: the closed loop's errors (a "
+            "DH model cannot carry them: the calibrated arm is built with an exact loop), "
+            "link deflection, and the homing repeatability, which moves the zero at every "
             "start and so cannot be calibrated away.",
             fmt(cal.get("condition_number")),
             ", ".join(map(str, unid)) or "none",
+            html(
+                "also have the five-bar's crank, coupler and forearm-lever lengths "
+                "toleranced (± {} mm): a built loop that is no longer a parallelogram turns "
+                "the forearm for a given crank angle (closed form of the four-bar)",
+                fmt(tol.get("linkage_length_mm")),
+            )
+            if mc.get("five_bar_loop_toleranced")
+            else "have the DH lengths and offsets toleranced only (no five-bar loop)",
         )
     )

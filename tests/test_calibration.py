@@ -261,13 +261,20 @@ def test_monte_carlo_is_seeded_and_matches_a_loop(arm, model):
     np.testing.assert_array_equal(a.errors, b.errors)
     assert not np.array_equal(a.errors, c.errors)
     assert a.ap.shape == (500, 5) and a.worst.shape == (500,)
-    # the batched result equals building each arm and calling forward_kinematics
+    # the batched result equals building each arm (its DH chain) and calling
+    # forward_kinematics at q with joint 3 turned by its built five-bar loop
+    from hsarm_core.calibration import five_bar_loop, sample_loop_lengths
+
     V = sample_built_arms(model, tol, 500, seed=42)
+    loop = five_bar_loop(arm)
+    L = sample_loop_lengths(loop, tol, 500, seed=42)
     nominal = hc.forward_kinematics(arm, q)[:, :3, 3]
     for k in (0, 17, 499):
         built = arm_from_parameters(model, V[k])
+        q_k = q.copy()
+        q_k[:, 2] += loop.joint_error(loop.geometry(arm, q), *L[k], V[k, model.index("dh[2].a")])[0]
         np.testing.assert_allclose(
-            a.errors[k], hc.forward_kinematics(built, q)[:, :3, 3] - nominal, atol=1e-14
+            a.errors[k], hc.forward_kinematics(built, q_k)[:, :3, 3] - nominal, atol=1e-14
         )
     d = a.to_dict()
     assert d["arms"] == 500 and d["tolerance"]["length_mm"] == pytest.approx(0.05)
@@ -275,9 +282,11 @@ def test_monte_carlo_is_seeded_and_matches_a_loop(arm, model):
     # twice the tolerance, twice the error (the errors are linear in small tolerances)
     a2 = tolerance_monte_carlo(arm, ToleranceClass.from_mm_deg(0.1, 0.02), q, 500, seed=42)
     assert a2.percentile(50) == pytest.approx(2 * a.percentile(50), rel=1e-3)
-    one = as_built_arm(arm, tol, seed=42)
+    one = as_built_arm(arm, tol, seed=42)  # its DH chain; the loop's turn added at q
+    q_0 = q.copy()
+    q_0[:, 2] += loop.joint_error(loop.geometry(arm, q), *L[0], V[0, model.index("dh[2].a")])[0]
     np.testing.assert_allclose(
-        hc.forward_kinematics(one, q)[:, :3, 3] - nominal,
+        hc.forward_kinematics(one, q_0)[:, :3, 3] - nominal,
         tolerance_monte_carlo(arm, tol, q, 1, seed=42).errors[0],
         atol=1e-14,
     )
@@ -300,3 +309,100 @@ def test_source_style_calibration_of_lengths_and_home_position(arm, model, q_ide
     with_twists = identifiability(model, q_ident, calibration_names(model, twists=True))
     assert len(with_twists.identifiable) > len(ident.identifiable)
     assert math.isfinite(with_twists.subset_condition_number)
+
+
+# --- the five-bar's closed loop -----------------------------------------------------------
+
+
+def _loop_error_numerically(arm, q, lengths, ground):
+    """The lever's angle error by root finding in 3-D: scale the crank, the upper arm and
+    the lever of the nominal arm's frames at q to the built lengths and turn the lever
+    about the elbow's axis until the coupler's length is the built one (independent of the
+    planar closed form)."""
+    from scipy.optimize import brentq
+
+    from hsarm_core.calibration import five_bar_loop
+    from hsarm_core.kinematics import frame_transforms
+
+    loop = five_bar_loop(arm)
+    a, b, c = lengths
+    T = frame_transforms(arm, q)
+    i2, ic, il = (arm.frame_index("link2"), arm.frame_index("coupler"), arm.frame_index("link3"))
+    o, z = T[i2, :3, 3], T[i2, :3, 2]
+    A = o + (T[ic, :3, 3] - o) * a / loop.crank
+    E = o + (T[il, :3, 3] - o) * ground / 0.300
+    lever = T[il, :3, :3] @ np.array([0.0, 0.220, 0.0]) * c / loop.lever
+
+    def gap(t):
+        k = np.cross(z, lever)
+        rotated = lever * np.cos(t) + k * np.sin(t) + z * (z @ lever) * (1 - np.cos(t))
+        return np.linalg.norm(E + rotated - A) - b
+
+    return brentq(gap, -0.05, 0.05, xtol=1e-15)
+
+
+def test_the_five_bar_loop_is_read_from_the_arm(arm):
+    from hsarm_core.calibration import five_bar_loop
+
+    loop = five_bar_loop(arm)
+    assert loop is not None and loop.joint == 2 and loop.ground_parameter == "dh[2].a"
+    assert (loop.crank, loop.coupler, loop.lever) == pytest.approx((0.220, 0.300, 0.220))
+    assert five_bar_loop(hc.load_arm("puma560")) is None
+
+
+def test_the_loop_error_against_root_finding_in_3d(arm):
+    """Built crank, coupler, lever and upper-arm lengths off by tenths of a millimetre:
+    the closed-form joint-3 error equals the 3-D root-found one; a built loop that stays a
+    parallelogram (a = c, b = g) turns nothing."""
+    from hsarm_core.calibration import five_bar_loop
+
+    loop = five_bar_loop(arm)
+    q = np.radians([[0, 30, -20, 0, 0, 0], [10, 90, 60, 5, -5, 0], [0, -10, -70, 0, 30, 0]])
+    dirs = loop.geometry(arm, q)
+    cases = np.array(
+        [
+            [0.2203, 0.2998, 0.2199, 0.3001],
+            [0.2197, 0.3004, 0.2202, 0.2996],
+            [0.221, 0.3, 0.22, 0.3],
+        ]
+    )
+    got = loop.joint_error(dirs, *cases.T)
+    for k, (a, b, c, g) in enumerate(cases):
+        for m in range(q.shape[0]):
+            ref = _loop_error_numerically(arm, q[m], (a, b, c), g)
+            assert got[k, m] == pytest.approx(ref, abs=1e-12)
+    assert np.all(np.abs(got) > 1e-5)  # the loop errors matter: tens of microradians
+    same = loop.joint_error(dirs, [0.2205], [0.2995], [0.2205], [0.2995])
+    np.testing.assert_allclose(same, 0.0, atol=1e-14)
+    with pytest.raises(ModelError, match="do not close"):
+        loop.joint_error(dirs, [0.22], [0.05], [0.22], [0.30])
+
+
+def test_the_tolerance_monte_carlo_includes_the_loop(arm):
+    """Each built arm's error is the tool position of its DH parameters at q plus the
+    loop's joint-3 error (root-found in 3-D): the upper arm is the loop's ground, so its
+    length error turns the forearm even with exact crank, coupler and lever (linkage =
+    0); a loop tolerance makes the AP grow. The DH draws do not depend on the loop."""
+    from hsarm_core.calibration import five_bar_loop, sample_loop_lengths
+
+    q = random_configurations(arm, 4, 3)
+    base = ToleranceClass.from_mm_deg(0.1, 0.05)
+    exact_loop = ToleranceClass(base.length, base.offset, linkage=0.0)
+    loose = ToleranceClass(base.length, base.offset, linkage=5e-4)
+    mc0 = tolerance_monte_carlo(arm, exact_loop, q, 300, seed=5)
+    mc1 = tolerance_monte_carlo(arm, loose, q, 300, seed=5)
+    model = kinematic_parameters(arm)
+    values = sample_built_arms(model, base, 300, 5)
+    nominal = tool_positions(model, model.nominal, q)
+    loop = five_bar_loop(arm)
+    for mc, tol in ((mc0, exact_loop), (mc1, loose)):
+        L = sample_loop_lengths(loop, tol, 300, 5)
+        for k, m in ((7, 1), (123, 3)):
+            dq = _loop_error_numerically(arm, q[m], L[k], values[k, model.index("dh[2].a")])
+            q_k = q[m].copy()
+            q_k[2] += dq
+            expect = tool_positions(model, values[k], q_k) - nominal[m]
+            np.testing.assert_allclose(mc.errors[k, m], expect, atol=1e-12)
+    np.testing.assert_allclose(sample_loop_lengths(loop, exact_loop, 3, 5)[:, 1], 0.300)
+    assert np.median(mc1.worst) > np.median(mc0.worst)
+    assert mc1.to_dict()["five_bar_loop_toleranced"] and base.linkage == base.length
