@@ -211,6 +211,25 @@ def _like_with_like(
         "1.325 / 0.070 mm are held against the second row; commercial robots' data sheets "
         "(external instruments) against the first."
     )
+    sweep = [r for r in method.get("reading_delay") or [] if isinstance(r, Mapping)]
+    if sweep:
+        sec.add(
+            doc.table(
+                [("delay after the end of the commanded motion", "ms"), ("AP", "mm"), ("RP", "mm")],
+                [(1e3 * float(r["delay_s"]), r.get("AP_mm"), r.get("RP_mm")) for r in sweep],
+                html(
+                    "The source's method read at a fixed delay after the end of the commanded "
+                    "motion instead of after stabilisation (the source does not say when it "
+                    "read, docs/source.md §6.1): the same visits, worst pose over the speeds, "
+                    "against the source's {} / {} mm. From summary.json "
+                    "validation.source_method.reading_delay. A diagnostic of the reading "
+                    "instant, not a fit: no input changes.",
+                    fmt(s_ap),
+                    fmt(s_rp),
+                ),
+                compact=True,
+            )
+        )
     note = method.get("note")
     if note:
         sec.p(

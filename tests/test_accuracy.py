@@ -147,6 +147,16 @@ def test_the_comparison_holds_like_with_like(iso_run):
     assert sen["repeatability_mm"] == pytest.approx(v["source_method"]["RP_mm"])
     note = v["source_method"]["note"]
     assert f"{v['source_method']['RP_mm']:.3g} mm" in note
+    sweep = v["source_method"]["reading_delay"]
+    delays = [r["delay_s"] for r in sweep]
+    assert (
+        delays[0] == 0.0 and delays == sorted(delays) and delays[-1] <= v["settings"]["hold_time_s"]
+    )
+    assert all(r["AP_mm"] > 0 and r["RP_mm"] > 0 for r in sweep)
+    ok = [r for r in sweep if 0.5 <= r["RP_mm"] / 0.070 <= 2.0]
+    assert ("RP falls within a factor 2" in note) and (
+        ("at none of the delays" in note.split("RP falls")[1].split(",")[0]) == (not ok)
+    )
     ratio = v["source_method"]["RP_mm"] / 0.070
     assert ("RP not explained within a factor 2" in note) == (not 0.5 <= ratio <= 2.0)
 
@@ -175,6 +185,8 @@ def test_all_sources_off_repeat_exactly(off_run):
     assert all(p["RP_mm"] < 1e-9 for p in v["iso9283"]["poses"])
     assert v["iso9283"]["RT_mm"] < 1e-9
     assert v["source_method"]["RP_mm"] < 1e-9
+    sweep = v["source_method"]["reading_delay"]
+    assert sweep and all(r["RP_mm"] < 1e-9 for r in sweep)  # deterministic at every delay
     assert v["error_budget"] == [] and v["calibration"] is None
     assert v["accuracy_mm"] > 0  # the drives' sag under gravity stays
 
@@ -254,7 +266,8 @@ def test_the_report_shows_the_pose_results_the_budget_and_both_measurements(iso_
     (sec,) = doc.sections
     tables = [b for b in sec.blocks if b["kind"] == "table"]
     figures = [b for b in sec.blocks if b["kind"] == "figure"]
-    assert len(tables) == 4 and len(figures) == 1  # poses, like with like, budget, calibration
+    # poses, like with like, reading delays, budget, calibration
+    assert len(tables) == 5 and len(figures) == 1
     v = summary["validation"]
 
     def texts(table):
@@ -268,7 +281,7 @@ def test_the_report_shows_the_pose_results_the_budget_and_both_measurements(iso_
     like = texts(tables[1])
     assert like[1][1] == fmt(v["source_method"]["AP_mm"])
     assert like[0][2] == fmt(v["iso9283"]["RP_mm"])
-    budget = texts(tables[2])
+    budget = texts(tables[3])
     assert [r[0].replace("<wbr>", "") for r in budget] == [*SOURCE_NAMES, "all"]
     for row, rec in zip(budget, v["error_budget"], strict=True):
         assert row[1] == rec["kind"] and row[6] == fmt(rec["AP_mm"]) and row[7] == fmt(rec["RP_mm"])

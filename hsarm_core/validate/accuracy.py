@@ -194,8 +194,20 @@ class _Reading:
     band: float
 
     def __call__(self, res: SimulationResult) -> tuple[Any, np.ndarray]:
-        pose = EndReading(self.band, unsettled=True)(res)
-        return pose, pose.unsettled_sensor_position
+        """The pose after stabilisation and the sensor-based positions at
+        :data:`READING_DELAYS` after the end of the commanded motion, shape (D, 3)."""
+        pose = EndReading(self.band)(res)
+        end = res.duration - res.config.hold_time
+        k = np.searchsorted(res.t, end + np.asarray(READING_DELAYS) - 1e-12)
+        k = np.minimum(k, res.t.size - 1)
+        return pose, forward_kinematics(res.arm, res.q_meas[k])[:, :3, 3]
+
+
+#: Delays after the end of the commanded motion [s] at which the sensor-based position is
+#: also read (the source's reading instant is not known, docs/source.md §6.1): the
+#: source method's figures as a function of when it read (:meth:`AccuracyResult.
+#: reading_delays`). Delays beyond the hold read at its end.
+READING_DELAYS: tuple[float, ...] = (0.0, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -203,7 +215,8 @@ class _PoseTest:
     """One pose test at one speed: external and sensor-based results.
 
     ``attained`` and ``sensor_attained`` [m], shape (cycles, 5, 3): the positions read,
-    by an external instrument and through the motor-side sensors.
+    by an external instrument and through the motor-side sensors; ``sensor_delayed``
+    [m], shape (D, cycles, 5, 3): through the sensors at :data:`READING_DELAYS`.
     """
 
     speed: float
@@ -212,6 +225,7 @@ class _PoseTest:
     sensor_unsettled: tuple[PoseStatistics, ...]
     attained: np.ndarray
     sensor_attained: np.ndarray
+    sensor_delayed: np.ndarray | None = None
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -228,6 +242,7 @@ class AccuracyResult:
     budget: tuple[dict[str, Any], ...]
     calibration: dict[str, Any] | None
     path_points: np.ndarray
+    test_hold_time: float | None = None
 
     @property
     def accuracy(self) -> float:
@@ -283,6 +298,26 @@ class AccuracyResult:
         cols += [f"commanded_{a}_m" for a in "xyz"] + [f"attained_{a}_m" for a in "xyz"]
         return pd.DataFrame(rows, columns=cols)
 
+    def reading_delays(self) -> list[dict[str, float]]:
+        """The source method's worst-pose AP and RP over the speeds when the sensors are
+        read a fixed delay after the end of the commanded motion (:data:`READING_DELAYS`,
+        the ones within the hold) [mm]."""
+        out = []
+        hold = self.test_hold_time
+        for d, delay in enumerate(READING_DELAYS):
+            if hold is not None and delay > hold:
+                continue
+            ap = rp = 0.0
+            for t in self.tests:
+                if t.sensor_delayed is None:
+                    return []
+                cmd = t.external.commanded
+                for i in range(cmd.shape[0]):
+                    st = pose_statistics(t.sensor_delayed[d, :, i], cmd[i])
+                    ap, rp = max(ap, st.accuracy), max(rp, st.repeatability)
+            out.append({"delay_s": delay, "AP_mm": 1e3 * ap, "RP_mm": 1e3 * rp})
+        return out
+
     def comparison_note(self) -> str:
         """The source method's figures against the source's measurement, in words, with
         what the model leaves out where they differ by more than a factor 2."""
@@ -301,6 +336,22 @@ class AccuracyResult:
                 "not modelled: the source's reading instant and its calibration residual of "
                 "link lengths and home position (limited by its homing switches), link "
                 "deflection and thermal growth"
+            )
+        sweep = self.reading_delays()
+        if sweep:
+
+            def within(key: str, ref: float) -> str:
+                ok = [f"{1e3 * r['delay_s']:g}" for r in sweep if 0.5 <= r[key] / ref <= 2.0]
+                return f"read at {', '.join(ok)} ms" if ok else "at none of the delays tried"
+
+            parts.append(
+                "read through the sensors a fixed delay after the end of the commanded "
+                f"motion (0 to {1e3 * sweep[-1]['delay_s']:g} ms), RP falls within a factor 2 "
+                f"of the source's {SOURCE_REPEATABILITY_MM} mm {within('RP_mm', SOURCE_REPEATABILITY_MM)}, "
+                f"AP within a factor 2 of {SOURCE_ACCURACY_MM} mm "
+                f"{within('AP_mm', SOURCE_ACCURACY_MM)} (validation.source_method.reading_delay); "
+                "homing offsets and the sensors' accuracy class are invisible to a "
+                "measurement through the same sensors, so they cannot account for it"
             )
         if not 0.5 <= rp / SOURCE_REPEATABILITY_MM <= 2.0:
             parts.append(
@@ -338,6 +389,7 @@ class AccuracyResult:
                 "RP_mm": 1e3 * self.sensor_repeatability,
                 "source_AP_mm": SOURCE_ACCURACY_MM,
                 "source_RP_mm": SOURCE_REPEATABILITY_MM,
+                "reading_delay": self.reading_delays(),
                 "note": self.comparison_note(),
             },
             "calibration": self.calibration,
@@ -374,6 +426,7 @@ def _pose_test(
     k = q.shape[0]
     attained = np.empty((cycles, k, 3))
     sensed = np.empty((cycles, k, 3))
+    delayed = np.empty((len(READING_DELAYS), cycles, k, 3))
     stab: dict[int, list[Any]] = {}
     sensor, unsettled = [], []
     for i in range(k):
@@ -392,9 +445,10 @@ def _pose_test(
         stab[i] = [r[0].stabilisation for r in reads if r[0].stabilisation is not None]
         sensed[:, i] = [r[0].sensor_position for r in reads]
         sensor.append(pose_statistics(sensed[:, i], positions[i]))
-        unsettled.append(pose_statistics(np.array([r[1] for r in reads]), positions[i]))
+        delayed[:, :, i] = np.stack([r[1] for r in reads], axis=1)
+        unsettled.append(pose_statistics(delayed[0, :, i], positions[i]))
     ext = pose_test_result(seq, attained.reshape(-1, 3), stabilisation=stab)
-    return _PoseTest(speed, ext, tuple(sensor), tuple(unsettled), attained, sensed)
+    return _PoseTest(speed, ext, tuple(sensor), tuple(unsettled), attained, sensed, delayed)
 
 
 @dataclass(frozen=True, slots=True)
@@ -606,6 +660,7 @@ def iso9283_accuracy(
             first.sensor_unsettled,
             first.attained,
             first.sensor_attained,
+            first.sensor_delayed,
         ),
         *tests[1:],
     )
@@ -642,4 +697,6 @@ def iso9283_accuracy(
                 }
             )
     cal = None if test.calibration is None else _calibration(arm, test.calibration, int(seed), q)
-    return AccuracyResult(test, cube.side, tests, tuple(budget), cal, path_points)
+    return AccuracyResult(
+        test, cube.side, tests, tuple(budget), cal, path_points, float(base.hold_time)
+    )
