@@ -114,10 +114,12 @@ def _pose_table(doc: Doc, sec: Section, iso: Mapping[str, Any]) -> None:
             ],
             rows,
             "ISO 9283 pose accuracy AP and repeatability RP of each pose at each speed, with "
-            "the pose stabilisation time (from the end of the commanded motion until the "
-            "tool stays within the band) and the overshoot (the largest excursion beyond "
-            "the final position along the approach direction), mean and largest over the "
-            "cycles. From summary.json validation.iso9283.speeds; the positions read are "
+            "the position stabilisation time (ISO 9283 7.4: from the tool's first entry "
+            "into the band about its final position until it stays in it; a slow creep "
+            "into the band gives a short time however long after the end of the commanded "
+            "motion it comes) and the overshoot (7.5: the largest excursion beyond the "
+            "final position along the approach direction after that entry), mean and "
+            "largest over the cycles. From summary.json validation.iso9283.speeds; the positions read are "
             "in tables/iso9283.csv.",
             compact=True,
         )
