@@ -7,7 +7,9 @@ The tolerance Monte Carlo (``hsarm_core.calibration.tolerance_monte_carlo``) dra
 commanded joint angles of the five ISO 9283 poses of the thesis arm (the largest test cube
 about (0.45, 0, -0.1) m, tool pointing down): one batched call of
 ``hsarm_core.kinematic_parameters.tool_positions``, K parameter vectors against M = 5
-configurations. Its peers, run in the same process on the same parameter vectors:
+configurations, joint 3 of each turned by its built five-bar loop
+(``hsarm_core.calibration.FiveBarLoop``, batched too). Its peers, run in the same process
+on the same parameter vectors and loop lengths (the loop's turn computed per arm):
 
 * **per-arm loop, Arm + forward_kinematics**: for each built arm, build its ``Arm``
   (``arm_from_parameters``, validated like any arm) and call
@@ -41,9 +43,11 @@ import hsarm_core as hc  # noqa: E402
 from hsarm_core.calibration import (  # noqa: E402
     ToleranceClass,
     calibrate,
+    five_bar_loop,
     measure_positions,
     random_configurations,
     sample_built_arms,
+    sample_loop_lengths,
     tolerance_monte_carlo,
 )
 from hsarm_core.iso9283 import cube_configurations, largest_workspace_cube  # noqa: E402
@@ -93,17 +97,28 @@ def main(argv: list[str] | None = None) -> int:
     t_mc, mc = median_time(lambda: tolerance_monte_carlo(arm, tol, q, K, seed=SEED), R)
     V = sample_built_arms(model, tol, K, seed=SEED)
     nominal = hc.forward_kinematics(arm, q)[:, :3, 3]
+    loop = five_bar_loop(arm)
+    L = sample_loop_lengths(loop, tol, K, seed=SEED)
+    g = model.index(loop.ground_parameter)
+    directions = loop.geometry(arm, q)  # the nominal loop at the poses: once, as the batch
+
+    def q_built(k: int) -> np.ndarray:
+        """q with joint 3 turned by arm k's built five-bar loop (one arm at a time)."""
+        qk = q.copy()
+        qk[:, loop.joint] += loop.joint_error(directions, *L[k], V[k, g])[0]
+        return qk
 
     def loop_arm() -> np.ndarray:
         return np.stack(
             [
-                hc.forward_kinematics(arm_from_parameters(model, V[k]), q)[:, :3, 3] - nominal
+                hc.forward_kinematics(arm_from_parameters(model, V[k]), q_built(k))[:, :3, 3]
+                - nominal
                 for k in range(Kp)
             ]
         )
 
     def loop_tool() -> np.ndarray:
-        return np.stack([tool_positions(model, V[k], q) - nominal for k in range(Kp)])
+        return np.stack([tool_positions(model, V[k], q_built(k)) - nominal for k in range(Kp)])
 
     t_arm, e_arm = median_time(loop_arm, max(1, R // 2))
     t_tool, e_tool = median_time(loop_tool, R)
