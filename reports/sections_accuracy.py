@@ -232,6 +232,27 @@ def _like_with_like(
                 compact=True,
             )
         )
+        both = [
+            r for r in sweep if _ratio_ok(r.get("AP_mm"), s_ap) and _ratio_ok(r.get("RP_mm"), s_rp)
+        ]
+        sec.p(
+            html(
+                "Finding: of the modelled sources only the reading instant moves the source "
+                "method's figures towards the source's result; homing offsets and the "
+                "sensors' accuracy class are invisible to a measurement through the same "
+                "sensors, and quantisation and noise are a few counts. {}",
+                html(
+                    "Read {} ms after the end of the motion, AP and RP both lie within a "
+                    "factor 2 of the source's; the neighbouring delays differ by up to an "
+                    "order of magnitude (the settling transient), so this shows how much "
+                    "the reading instant matters, not when the source read.",
+                    ", ".join(f"{1e3 * float(r['delay_s']):g}" for r in both),
+                )
+                if both
+                else "At none of the delays tried are AP and RP both within a factor 2 of "
+                "the source's: the reading instant alone does not explain its result.",
+            )
+        )
     note = method.get("note")
     if note:
         sec.p(
@@ -240,6 +261,11 @@ def _like_with_like(
                 note,
             )
         )
+
+
+def _ratio_ok(v: Any, ref: Any) -> bool:
+    ok = isinstance(v, (int, float)) and isinstance(ref, (int, float)) and ref > 0
+    return bool(ok and 0.5 <= float(v) / float(ref) <= 2.0)
 
 
 def _origin(reference: str) -> str:
@@ -319,6 +345,18 @@ def _budget(doc: Doc, sec: Section, val: Mapping[str, Any], src: Mapping[str, An
         "electrical noise beyond the stated reading noise. Parameters marked estimate "
         "are not from a data sheet (the reference says where the value comes from)."
     )
+    homing = next((r for r in rows if r.get("source") == "homing"), None)
+    if homing is not None and (_num(homing.get("RP_mm")) or 0.0) > 0:
+        sec.p(
+            html(
+                "A caveat on the RP: the homing source draws a new joint zero offset for "
+                "every visit (RP {} mm alone), as if the arm homed on its limit switches "
+                "before each; an arm homed once per test carries that offset through all "
+                "the cycles, where it moves AP and not RP. On that account the all-sources "
+                "RP is an upper bound.",
+                fmt(homing.get("RP_mm")),
+            )
+        )
     refs = [(str(src.get("robot", "source")), src.get("accuracy_mm"), src.get("repeatability_mm"))]
     for c in val.get("comparison") or []:
         if not isinstance(c, Mapping):
