@@ -658,8 +658,7 @@ def study_size(spec: StudySpec, thesis_moves: int) -> StudySize:
         sims = n_moves * spec.validation.repetitions
         acc = spec.validation.accuracy
         if acc.method == "iso9283":  # pose tests, path test, error budget
-            from hsarm_core.simulate.budget import SOURCE_NAMES
-            from hsarm_core.validate.accuracy import accuracy_runs
+            from hsarm_core.simulate.budget import SOURCE_NAMES, accuracy_runs
 
             src = acc.error_sources
             names = SOURCE_NAMES if src == "all" else () if src == "none" else tuple(src)

@@ -32,6 +32,9 @@ Public API: :class:`SimulationConfig`, :class:`ErrorSources`, :func:`simulate_mo
 :class:`DriveTrain`, :func:`required_substeps`, :func:`drive_mode_frequencies`.
 """
 
+from typing import TYPE_CHECKING
+
+from ..lazy import lazy_attributes
 from .config import (
     CONTROL_LAWS,
     VELOCITY_ESTIMATES,
@@ -42,10 +45,21 @@ from .config import (
     nominal_configuration,
     required_substeps,
 )
-from .plant import compiled_plant
-from .result import COLUMNS, EnergyBalance, SimulationResult
-from .run import run_seeds, simulate_batch, simulate_move
 from .sources import DRIVE_LOSSES, ErrorSources
+
+# the compiled plant, the runs (trajectories: scipy.interpolate) and the result load on
+# first use of one of their names, so that the error sources' table
+# (hsarm_core.simulate.budget.SOURCES) stays light to read
+if TYPE_CHECKING:
+    from .plant import compiled_plant
+    from .result import COLUMNS, EnergyBalance, SimulationResult
+    from .run import run_seeds, simulate_batch, simulate_move
+
+_LAZY: dict[str, tuple[str, ...]] = {
+    "plant": ("compiled_plant",),
+    "result": ("COLUMNS", "EnergyBalance", "SimulationResult"),
+    "run": ("run_seeds", "simulate_batch", "simulate_move"),
+}
 
 __all__ = [
     "COLUMNS",
@@ -66,3 +80,5 @@ __all__ = [
     "simulate_batch",
     "simulate_move",
 ]
+
+__getattr__, __dir__ = lazy_attributes(__name__, globals(), _LAZY, __all__)

@@ -31,27 +31,36 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 from ..control import PIDGains
 from ..errors import ModelError
-from ..iso9283 import PoseStabilisation, PoseStatistics, pose_stabilisation, pose_statistics
+from ..iso9283 import (
+    ISO_PATH_CYCLES,
+    PoseStabilisation,
+    PoseStatistics,
+    pose_stabilisation,
+    pose_statistics,
+)
 from ..kinematics import forward_kinematics
-from ..trajectory import Trajectory
 from .config import SimulationConfig
-from .result import SimulationResult
-from .run import simulate_batch
 from .sources import ErrorSources
+
+if TYPE_CHECKING:  # the runs load on first use (scipy.interpolate): SOURCES stays light
+    from ..trajectory import Trajectory
+    from .result import SimulationResult
 
 __all__ = [
     "SOURCES",
     "SOURCE_NAMES",
+    "SYSTEMATIC_CYCLES",
     "AttainedPose",
     "EndReading",
     "ErrorSource",
     "SourceBatch",
+    "accuracy_runs",
     "all_off",
     "error_budget_batches",
     "source_batch",
@@ -411,6 +420,8 @@ def source_batch(
     -------
     SourceBatch
     """
+    from .run import simulate_batch
+
     cfg = source_config(source, config, scale=scale)
     reads = simulate_batch(
         arm,
@@ -470,3 +481,26 @@ def error_budget_batches(
             map_fn=map_fn,
         )
     return out
+
+
+#: Cycles of a systematic source alone in the error budget: alone it is deterministic, so
+#: two identical cycles show RP = 0 (the random sources need the budget's cycles).
+SYSTEMATIC_CYCLES = 2
+
+
+def accuracy_runs(
+    cycles: int, n_speeds: int, budget_cycles: int | None, sources: Sequence[str] = SOURCE_NAMES
+) -> int:
+    """The closed-loop runs of the ``iso9283`` accuracy method
+    (:func:`hsarm_core.validate.iso9283_accuracy`): the pose tests (5 poses per cycle,
+    every speed), the path test (ISO 9283: 10 cycles) and the error budget: a random
+    source alone with ``budget_cycles``, a systematic one with 2, and the ``all`` row
+    unless ``sources`` is every source (then it is the pose test itself). Here, light to
+    import, for a study's size estimate."""
+    runs = 5 * cycles * n_speeds + ISO_PATH_CYCLES
+    if budget_cycles is not None:
+        for src in SOURCES:
+            runs += 5 * (SYSTEMATIC_CYCLES if src.kind == "systematic" else budget_cycles)
+        if set(sources) != set(SOURCE_NAMES):  # else the 'all' row is the pose test
+            runs += 5 * budget_cycles
+    return runs

@@ -64,7 +64,14 @@ from ..iso9283 import (
 )
 from ..kinematics import forward_kinematics
 from ..simulate import SimulationConfig, SimulationResult, simulate_batch
-from ..simulate.budget import SOURCE_NAMES, SOURCES, EndReading, all_off
+from ..simulate.budget import (
+    SOURCE_NAMES,
+    SOURCES,
+    SYSTEMATIC_CYCLES,
+    EndReading,
+    accuracy_runs,
+    all_off,
+)
 from .moves import make_move
 from .reference import SOURCE_ACCURACY_MM, SOURCE_REPEATABILITY_MM, SOURCE_TEST_POINT
 
@@ -170,20 +177,6 @@ class AccuracyTest:
     def closed_loop_runs(self) -> int:
         """The closed-loop runs :func:`iso9283_accuracy` simulates (module notes)."""
         return accuracy_runs(self.cycles, len(self.speeds), self.budget_cycles, self.sources)
-
-
-def accuracy_runs(
-    cycles: int, n_speeds: int, budget_cycles: int | None, sources: Sequence[str] = SOURCE_NAMES
-) -> int:
-    """The closed-loop runs of the ``iso9283`` method: the pose tests (5 poses per cycle,
-    every speed), the path test and the error budget (module notes)."""
-    runs = 5 * cycles * n_speeds + ISO_PATH_CYCLES
-    if budget_cycles is not None:
-        for src in SOURCES:
-            runs += 5 * (2 if src.kind == "systematic" else budget_cycles)
-        if set(sources) != set(SOURCE_NAMES):  # else the 'all' row is the pose test
-            runs += 5 * budget_cycles
-    return runs
 
 
 @dataclass(frozen=True, slots=True)
@@ -673,7 +666,8 @@ def iso9283_accuracy(
                 names = SOURCE_NAMES if src is None else (src.name,)
                 # a systematic source alone is deterministic (every run identical, RP = 0
                 # exactly): two cycles show it; the random ones need the budget's cycles
-                cycles = 2 if src is not None and src.kind == "systematic" else test.budget_cycles
+                systematic = src is not None and src.kind == "systematic"
+                cycles = SYSTEMATIC_CYCLES if systematic else test.budget_cycles
                 t = run(
                     _sources_config(base, names),
                     test.speeds[0],
