@@ -27,6 +27,7 @@ from .data import OutputFolder, ReportInputError, load_output
 from .doc import Doc
 from .doc import html as markup
 from .figures import style as figure_style
+from .sections_accuracy import accuracy_section
 from .sections_arm_view import arm_view_section
 from .sections_design import (
     decoupling_section,
@@ -59,6 +60,7 @@ SECTIONS: tuple[tuple[str, str], ...] = (
     ("design", "The chosen design"),
     ("arm_view", "The designed arm in 3-D"),
     ("validation", "Validation"),
+    ("accuracy", "Accuracy and repeatability (ISO 9283)"),
     ("motion", "Time-optimal motion: the standard cycle"),
     ("diagnostics", "Solver diagnostics"),
     ("findings", "Findings beyond the source"),
@@ -77,6 +79,7 @@ _BUILDERS: tuple[Callable[..., None], ...] = (
     design_section,
     arm_view_section,
     validation_section,
+    accuracy_section,
     motion_section,
     diagnostics_section,
     findings_section,

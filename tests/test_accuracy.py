@@ -63,6 +63,10 @@ def test_the_contract_keys(iso_run):
     assert {"AP_mm", "RP_mm", "AT_mm", "RT_mm", "cycles"} <= set(iso)
     assert iso["cycles"] == 3
     assert iso["AT_mm"] > 0 and iso["RT_mm"] > 0
+    # the path test's orientation components (ISO 9283 8.2, 8.3): a, b, c each
+    assert len(iso["AT_abc_rad"]) == 3 and len(iso["RT_abc_rad"]) == 3
+    assert all(x >= 0 for x in iso["AT_abc_rad"] + iso["RT_abc_rad"])
+    assert max(iso["RT_abc_rad"]) > 0
     # accuracy_mm and repeatability_mm are the ISO 9283 worst-pose AP and RP
     assert v["accuracy_mm"] == pytest.approx(iso["AP_mm"])
     assert v["repeatability_mm"] == pytest.approx(iso["RP_mm"])
@@ -143,6 +147,16 @@ def test_the_comparison_holds_like_with_like(iso_run):
     assert sen["repeatability_mm"] == pytest.approx(v["source_method"]["RP_mm"])
     note = v["source_method"]["note"]
     assert f"{v['source_method']['RP_mm']:.3g} mm" in note
+    sweep = v["source_method"]["reading_delay"]
+    delays = [r["delay_s"] for r in sweep]
+    assert (
+        delays[0] == 0.0 and delays == sorted(delays) and delays[-1] <= v["settings"]["hold_time_s"]
+    )
+    assert all(r["AP_mm"] > 0 and r["RP_mm"] > 0 for r in sweep)
+    ok = [r for r in sweep if 0.5 <= r["RP_mm"] / 0.070 <= 2.0]
+    assert ("RP falls within a factor 2" in note) and (
+        ("at none of the delays" in note.split("RP falls")[1].split(",")[0]) == (not ok)
+    )
     ratio = v["source_method"]["RP_mm"] / 0.070
     assert ("RP not explained within a factor 2" in note) == (not 0.5 <= ratio <= 2.0)
 
@@ -171,6 +185,8 @@ def test_all_sources_off_repeat_exactly(off_run):
     assert all(p["RP_mm"] < 1e-9 for p in v["iso9283"]["poses"])
     assert v["iso9283"]["RT_mm"] < 1e-9
     assert v["source_method"]["RP_mm"] < 1e-9
+    sweep = v["source_method"]["reading_delay"]
+    assert sweep and all(r["RP_mm"] < 1e-9 for r in sweep)  # deterministic at every delay
     assert v["error_budget"] == [] and v["calibration"] is None
     assert v["accuracy_mm"] > 0  # the drives' sag under gravity stays
 
@@ -181,8 +197,42 @@ def test_study_size_counts_the_iso_runs():
     spec = load_study(SMALL_ISO)
     acc = spec.validation.accuracy
     plain = spec.validation.repetitions * len(spec.validation.moves)
-    budget = (len(SOURCE_NAMES) + 1) * acc.budget_cycles
-    assert study_size(spec, 4).simulations == plain + 5 * (acc.cycles * len(acc.speeds) + budget)
+    # the pose tests, the path test's 10 cycles, a random source alone with the budget's
+    # cycles, a systematic one with 2; the 'all' row is the pose test itself
+    random = sum(s.kind == "random" for s in SOURCES)
+    budget = random * acc.budget_cycles + (len(SOURCES) - random) * 2
+    iso = 5 * (acc.cycles * len(acc.speeds) + budget) + 10
+    assert study_size(spec, 4).simulations == plain + iso
+
+
+def test_the_run_count_is_what_the_method_simulates(thesis_setup):
+    """AccuracyTest.closed_loop_runs (the progress bar's total) counts the runs that go
+    through map_fn: every source and a subset (the 'all' row then runs on its own)."""
+    import hsarm_core as hc
+    from hsarm_core.simulate import SimulationConfig
+    from hsarm_core.validate import iso9283_accuracy
+
+    arm = hc.load_arm("thesis")
+    cfg = SimulationConfig(payload_kg=1.0, hold_time=0.3, seed=1)
+    for sources in (SOURCE_NAMES, ("homing", "quantization")):
+        test = AccuracyTest(
+            sources=sources, cycles=2, speeds=(1.0,), budget_cycles=3, calibration=None
+        )
+        calls = []
+
+        def counting(fn, tasks, calls=calls):
+            tasks = list(tasks)
+            calls.append(len(tasks))
+            return map(fn, tasks)
+
+        res = iso9283_accuracy(arm, thesis_setup.hardware, test, config=cfg, map_fn=counting)
+        assert sum(calls) == test.closed_loop_runs
+        assert [r["source"] for r in res.budget] == [*SOURCE_NAMES, "all"]
+        by = {r["source"]: r for r in res.budget}
+        for s in SOURCES:
+            assert by[s.name]["cycles"] == (2 if s.kind == "systematic" else 3)
+        if set(sources) == set(SOURCE_NAMES):
+            assert by["all"]["RP_mm"] == pytest.approx(1e3 * res.tests[0].external.repeatability)
 
 
 def test_unknown_source_names_raise_in_the_study(tmp_path):
@@ -201,3 +251,56 @@ def test_unknown_source_names_raise_in_the_study(tmp_path):
 def test_unknown_source_names_raise():
     with pytest.raises(ModelError, match=r"accuracy\.error_sources: expected names of .*'nope'"):
         AccuracyTest(sources=("nope",))
+
+
+def test_the_report_shows_the_pose_results_the_budget_and_both_measurements(iso_run):
+    """reports.sections_accuracy: every number from the output folder's summary.json."""
+    from reports.data import load_output
+    from reports.doc import Doc
+    from reports.sections_accuracy import accuracy_section
+    from reports.units import fmt
+
+    summary, out = iso_run
+    doc = Doc()
+    accuracy_section(doc, load_output(out))
+    (sec,) = doc.sections
+    tables = [b for b in sec.blocks if b["kind"] == "table"]
+    figures = [b for b in sec.blocks if b["kind"] == "figure"]
+    # poses, like with like, reading delays, budget, calibration
+    assert len(tables) == 5 and len(figures) == 1
+    v = summary["validation"]
+
+    def texts(table):
+        return [[str(c.text) for c in row] for row in table["rows"]]
+
+    poses = texts(tables[0])
+    n_speeds = len(v["iso9283"]["speeds"])
+    assert len(poses) == 6 * n_speeds  # P1-P5 and the worst pose, per speed
+    p2 = v["iso9283"]["speeds"][0]["poses"][1]
+    assert [poses[1][1], poses[1][2], poses[1][3]] == ["P2", fmt(p2["AP_mm"]), fmt(p2["RP_mm"])]
+    like = texts(tables[1])
+    assert like[1][1] == fmt(v["source_method"]["AP_mm"])
+    assert like[0][2] == fmt(v["iso9283"]["RP_mm"])
+    budget = texts(tables[3])
+    assert [r[0].replace("<wbr>", "") for r in budget] == [*SOURCE_NAMES, "all"]
+    for row, rec in zip(budget, v["error_budget"], strict=True):
+        assert row[1] == rec["kind"] and row[6] == fmt(rec["AP_mm"]) and row[7] == fmt(rec["RP_mm"])
+        if rec["reference"].startswith("estimate"):
+            assert row[3] == "estimate"
+    doc.render_figures()
+    assert figures[0]["uri"].startswith("data:image/png")
+
+
+def test_the_report_says_when_the_pose_test_did_not_run(tmp_path):
+    from reports.doc import Doc
+    from reports.sections_accuracy import accuracy_section
+
+    class Out:
+        def __init__(self):
+            self.summary = {"validation": {"accuracy_method": "end_points", "checks": []}}
+
+    doc = Doc()
+    accuracy_section(doc, Out())
+    (sec,) = doc.sections
+    assert [b["kind"] for b in sec.blocks] == ["note"]
+    assert "did not run" in str(sec.blocks[0]["html"])

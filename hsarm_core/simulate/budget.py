@@ -31,27 +31,36 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 from ..control import PIDGains
 from ..errors import ModelError
-from ..iso9283 import PoseStabilisation, PoseStatistics, pose_stabilisation, pose_statistics
+from ..iso9283 import (
+    ISO_PATH_CYCLES,
+    PoseStabilisation,
+    PoseStatistics,
+    pose_stabilisation,
+    pose_statistics,
+)
 from ..kinematics import forward_kinematics
-from ..trajectory import Trajectory
 from .config import SimulationConfig
-from .result import SimulationResult
-from .run import simulate_batch
 from .sources import ErrorSources
+
+if TYPE_CHECKING:  # the runs load on first use (scipy.interpolate): SOURCES stays light
+    from ..trajectory import Trajectory
+    from .result import SimulationResult
 
 __all__ = [
     "SOURCES",
     "SOURCE_NAMES",
+    "SYSTEMATIC_CYCLES",
     "AttainedPose",
     "EndReading",
     "ErrorSource",
     "SourceBatch",
+    "accuracy_runs",
     "all_off",
     "error_budget_batches",
     "source_batch",
@@ -278,6 +287,9 @@ class AttainedPose:
         ISO 9283 position stabilisation time (NaN at a fixed hold).
     stabilisation : PoseStabilisation or None
         The whole ISO 9283 stabilisation record, overshoot included (None at a fixed hold).
+    unsettled_sensor_position : ndarray, shape (3,) [m] or None
+        The sensor-based position at the end of the commanded motion (what a reading
+        without waiting would see; :attr:`EndReading.unsettled`).
     """
 
     position: np.ndarray
@@ -286,6 +298,7 @@ class AttainedPose:
     settling_time: float
     stabilisation_time: float
     stabilisation: PoseStabilisation | None = None
+    unsettled_sensor_position: np.ndarray | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -293,13 +306,20 @@ class EndReading:
     """Reads the pose of a run (a picklable ``reduce`` for :func:`simulate_batch`).
 
     ``band=None``: at the last sample (the end of the fixed hold); else at the ISO 9283
-    stabilisation instant for this band [m] (module notes).
+    stabilisation instant for this band [m] (module notes). ``unsettled``: also the
+    sensor-based position at the end of the commanded motion.
     """
 
     band: float | None = None
+    unsettled: bool = False
 
     def __call__(self, res: SimulationResult) -> AttainedPose:
         end_of_motion = res.duration - res.config.hold_time
+        tool = (
+            res.tool_pose[:, :3, 3]
+            if res.tool_pose is not None
+            else forward_kinematics(res.kinematic_arm, res.q)[:, :3, 3]
+        )
         if self.band is None:
             k = -1
             settle = stab = float("nan")
@@ -307,8 +327,8 @@ class EndReading:
         else:
             after = np.flatnonzero(res.t >= end_of_motion - 1e-12)
             k0 = int(after[0]) if after.size else 0
-            p = forward_kinematics(res.kinematic_arm, res.q[k0:])[:, :3, 3]
-            d = forward_kinematics(res.arm, res.q_des[-1])[:3, 3] - p[0]
+            p = tool[k0:]
+            d = res.tool_des_end - p[0]
             st = pose_stabilisation(
                 res.t[k0:], p, self.band, approach_direction=d if np.any(d) else None
             )
@@ -316,9 +336,15 @@ class EndReading:
             k = min(k, res.t.size - 1)
             settle = float(res.t[k] - end_of_motion)
             stab = st.stabilisation_time
-        pos = forward_kinematics(res.kinematic_arm, res.q[k])[:3, 3]
-        spos = forward_kinematics(res.arm, res.q_meas[k])[:3, 3]
-        return AttainedPose(pos, spos, float(res.t[k]), settle, stab, st)
+        pos = tool[k].copy()
+        if self.unsettled:
+            k1 = int(np.searchsorted(res.t, end_of_motion - 1e-12))
+            k1 = min(k1, res.t.size - 1)
+            sp = forward_kinematics(res.arm, res.q_meas[[k, k1]])[:, :3, 3]
+            spos, unsettled = sp[0], sp[1]
+        else:
+            spos, unsettled = forward_kinematics(res.arm, res.q_meas[k])[:3, 3], None
+        return AttainedPose(pos, spos, float(res.t[k]), settle, stab, st, unsettled)
 
 
 @dataclass(frozen=True, slots=True)
@@ -394,6 +420,8 @@ def source_batch(
     -------
     SourceBatch
     """
+    from .run import simulate_batch
+
     cfg = source_config(source, config, scale=scale)
     reads = simulate_batch(
         arm,
@@ -453,3 +481,26 @@ def error_budget_batches(
             map_fn=map_fn,
         )
     return out
+
+
+#: Cycles of a systematic source alone in the error budget: alone it is deterministic, so
+#: two identical cycles show RP = 0 (the random sources need the budget's cycles).
+SYSTEMATIC_CYCLES = 2
+
+
+def accuracy_runs(
+    cycles: int, n_speeds: int, budget_cycles: int | None, sources: Sequence[str] = SOURCE_NAMES
+) -> int:
+    """The closed-loop runs of the ``iso9283`` accuracy method
+    (:func:`hsarm_core.validate.iso9283_accuracy`): the pose tests (5 poses per cycle,
+    every speed), the path test (ISO 9283: 10 cycles) and the error budget: a random
+    source alone with ``budget_cycles``, a systematic one with 2, and the ``all`` row
+    unless ``sources`` is every source (then it is the pose test itself). Here, light to
+    import, for a study's size estimate."""
+    runs = 5 * cycles * n_speeds + ISO_PATH_CYCLES
+    if budget_cycles is not None:
+        for src in SOURCES:
+            runs += 5 * (SYSTEMATIC_CYCLES if src.kind == "systematic" else budget_cycles)
+        if set(sources) != set(SOURCE_NAMES):  # else the 'all' row is the pose test
+            runs += 5 * budget_cycles
+    return runs

@@ -17,10 +17,14 @@ The ``iso9283`` accuracy method of :func:`hsarm_core.validate.validate_design`
   (100 % and 50 %). AP and RP per pose (:func:`hsarm_core.iso9283.pose_test_result`),
   both as an external instrument sees the tool and as the source's own motor-side
   sensors saw it (docs/source.md §6.1: the **source method**);
-* **error budget**: the same pose test at the first speed with ``budget_cycles`` cycles,
-  once per error source alone and once with all on
-  (:func:`hsarm_core.simulate.budget.source_config`, :data:`~hsarm_core.simulate.budget.
-  SOURCES` with their parameters and references);
+* **error budget**: the same pose test at the first speed, once per error source alone
+  and once with all on (:func:`hsarm_core.simulate.budget.source_config`,
+  :data:`~hsarm_core.simulate.budget.SOURCES` with their parameters and references):
+  a random source alone with ``budget_cycles`` cycles; a systematic one alone with two
+  (alone it is deterministic: every cycle identical, RP = 0 exactly, AP from any one);
+  the ``all`` row is the pose test itself (``cycles`` cycles) when it runs every source.
+  Every run of the method goes through one compiled plant
+  (:attr:`~hsarm_core.simulate.ErrorSources.superset`);
 * **kinematic calibration** (:mod:`hsarm_core.calibration`): one arm built to a
   tolerance class (:func:`~hsarm_core.calibration.sample_built_arms`) measured at
   ``calibration_poses`` random configurations with measurement noise, identified by
@@ -48,7 +52,8 @@ from ..iso9283 import (
     PathStatistics,
     PoseStatistics,
     PoseTestResult,
-    corresponding_points,
+    corresponding_orientations,
+    corresponding_samples,
     cube_configurations,
     largest_workspace_cube,
     linear_test_path,
@@ -59,11 +64,24 @@ from ..iso9283 import (
 )
 from ..kinematics import forward_kinematics
 from ..simulate import SimulationConfig, SimulationResult, simulate_batch
-from ..simulate.budget import SOURCE_NAMES, SOURCES, EndReading, all_off
+from ..simulate.budget import (
+    SOURCE_NAMES,
+    SOURCES,
+    SYSTEMATIC_CYCLES,
+    EndReading,
+    accuracy_runs,
+    all_off,
+)
 from .moves import make_move
 from .reference import SOURCE_ACCURACY_MM, SOURCE_REPEATABILITY_MM, SOURCE_TEST_POINT
 
-__all__ = ["AccuracyResult", "AccuracyTest", "CalibrationTest", "iso9283_accuracy"]
+__all__ = [
+    "AccuracyResult",
+    "AccuracyTest",
+    "CalibrationTest",
+    "accuracy_runs",
+    "iso9283_accuracy",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -155,6 +173,11 @@ class AccuracyTest:
         object.__setattr__(self, "speeds", tuple(float(f) for f in self.speeds))
         object.__setattr__(self, "sources", tuple(self.sources))
 
+    @property
+    def closed_loop_runs(self) -> int:
+        """The closed-loop runs :func:`iso9283_accuracy` simulates (module notes)."""
+        return accuracy_runs(self.cycles, len(self.speeds), self.budget_cycles, self.sources)
+
 
 @dataclass(frozen=True, slots=True)
 class _Reading:
@@ -164,10 +187,20 @@ class _Reading:
     band: float
 
     def __call__(self, res: SimulationResult) -> tuple[Any, np.ndarray]:
+        """The pose after stabilisation and the sensor-based positions at
+        :data:`READING_DELAYS` after the end of the commanded motion, shape (D, 3)."""
         pose = EndReading(self.band)(res)
-        k = int(np.searchsorted(res.t, res.duration - res.config.hold_time - 1e-12))
-        k = min(k, res.t.size - 1)
-        return pose, forward_kinematics(res.arm, res.q_meas[k])[:3, 3]
+        end = res.duration - res.config.hold_time
+        k = np.searchsorted(res.t, end + np.asarray(READING_DELAYS) - 1e-12)
+        k = np.minimum(k, res.t.size - 1)
+        return pose, forward_kinematics(res.arm, res.q_meas[k])[:, :3, 3]
+
+
+#: Delays after the end of the commanded motion [s] at which the sensor-based position is
+#: also read (the source's reading instant is not known, docs/source.md §6.1): the
+#: source method's figures as a function of when it read (:meth:`AccuracyResult.
+#: reading_delays`). Delays beyond the hold read at its end.
+READING_DELAYS: tuple[float, ...] = (0.0, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -175,7 +208,8 @@ class _PoseTest:
     """One pose test at one speed: external and sensor-based results.
 
     ``attained`` and ``sensor_attained`` [m], shape (cycles, 5, 3): the positions read,
-    by an external instrument and through the motor-side sensors.
+    by an external instrument and through the motor-side sensors; ``sensor_delayed``
+    [m], shape (D, cycles, 5, 3): through the sensors at :data:`READING_DELAYS`.
     """
 
     speed: float
@@ -184,6 +218,7 @@ class _PoseTest:
     sensor_unsettled: tuple[PoseStatistics, ...]
     attained: np.ndarray
     sensor_attained: np.ndarray
+    sensor_delayed: np.ndarray | None = None
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -200,6 +235,7 @@ class AccuracyResult:
     budget: tuple[dict[str, Any], ...]
     calibration: dict[str, Any] | None
     path_points: np.ndarray
+    test_hold_time: float | None = None
 
     @property
     def accuracy(self) -> float:
@@ -255,6 +291,26 @@ class AccuracyResult:
         cols += [f"commanded_{a}_m" for a in "xyz"] + [f"attained_{a}_m" for a in "xyz"]
         return pd.DataFrame(rows, columns=cols)
 
+    def reading_delays(self) -> list[dict[str, float]]:
+        """The source method's worst-pose AP and RP over the speeds when the sensors are
+        read a fixed delay after the end of the commanded motion (:data:`READING_DELAYS`,
+        the ones within the hold) [mm]."""
+        out = []
+        hold = self.test_hold_time
+        for d, delay in enumerate(READING_DELAYS):
+            if hold is not None and delay > hold:
+                continue
+            ap = rp = 0.0
+            for t in self.tests:
+                if t.sensor_delayed is None:
+                    return []
+                cmd = t.external.commanded
+                for i in range(cmd.shape[0]):
+                    st = pose_statistics(t.sensor_delayed[d, :, i], cmd[i])
+                    ap, rp = max(ap, st.accuracy), max(rp, st.repeatability)
+            out.append({"delay_s": delay, "AP_mm": 1e3 * ap, "RP_mm": 1e3 * rp})
+        return out
+
     def comparison_note(self) -> str:
         """The source method's figures against the source's measurement, in words, with
         what the model leaves out where they differ by more than a factor 2."""
@@ -273,6 +329,22 @@ class AccuracyResult:
                 "not modelled: the source's reading instant and its calibration residual of "
                 "link lengths and home position (limited by its homing switches), link "
                 "deflection and thermal growth"
+            )
+        sweep = self.reading_delays()
+        if sweep:
+
+            def within(key: str, ref: float) -> str:
+                ok = [f"{1e3 * r['delay_s']:g}" for r in sweep if 0.5 <= r[key] / ref <= 2.0]
+                return f"read at {', '.join(ok)} ms" if ok else "at none of the delays tried"
+
+            parts.append(
+                "read through the sensors a fixed delay after the end of the commanded "
+                f"motion (0 to {1e3 * sweep[-1]['delay_s']:g} ms), RP falls within a factor 2 "
+                f"of the source's {SOURCE_REPEATABILITY_MM} mm {within('RP_mm', SOURCE_REPEATABILITY_MM)}, "
+                f"AP within a factor 2 of {SOURCE_ACCURACY_MM} mm "
+                f"{within('AP_mm', SOURCE_ACCURACY_MM)} (validation.source_method.reading_delay); "
+                "homing offsets and the sensors' accuracy class are invisible to a "
+                "measurement through the same sensors, so they cannot account for it"
             )
         if not 0.5 <= rp / SOURCE_REPEATABILITY_MM <= 2.0:
             parts.append(
@@ -310,6 +382,7 @@ class AccuracyResult:
                 "RP_mm": 1e3 * self.sensor_repeatability,
                 "source_AP_mm": SOURCE_ACCURACY_MM,
                 "source_RP_mm": SOURCE_REPEATABILITY_MM,
+                "reading_delay": self.reading_delays(),
                 "note": self.comparison_note(),
             },
             "calibration": self.calibration,
@@ -317,11 +390,13 @@ class AccuracyResult:
 
 
 def _sources_config(base: SimulationConfig, names: Sequence[str]) -> SimulationConfig:
+    """``base`` with exactly the sources ``names`` on, on the one compiled plant that
+    serves every combination (:attr:`~hsarm_core.simulate.ErrorSources.superset`)."""
     cfg = all_off(base)
     for s in SOURCES:
         if s.name in names:
             cfg = s.apply(cfg, 1.0)
-    return cfg
+    return cfg.replace(errors=cfg.errors.replace(superset=True))
 
 
 def _pose_test(
@@ -344,6 +419,7 @@ def _pose_test(
     k = q.shape[0]
     attained = np.empty((cycles, k, 3))
     sensed = np.empty((cycles, k, 3))
+    delayed = np.empty((len(READING_DELAYS), cycles, k, 3))
     stab: dict[int, list[Any]] = {}
     sensor, unsettled = [], []
     for i in range(k):
@@ -362,17 +438,20 @@ def _pose_test(
         stab[i] = [r[0].stabilisation for r in reads if r[0].stabilisation is not None]
         sensed[:, i] = [r[0].sensor_position for r in reads]
         sensor.append(pose_statistics(sensed[:, i], positions[i]))
-        unsettled.append(pose_statistics(np.array([r[1] for r in reads]), positions[i]))
+        delayed[:, :, i] = np.stack([r[1] for r in reads], axis=1)
+        unsettled.append(pose_statistics(delayed[0, :, i], positions[i]))
     ext = pose_test_result(seq, attained.reshape(-1, 3), stabilisation=stab)
-    return _PoseTest(speed, ext, tuple(sensor), tuple(unsettled), attained, sensed)
+    return _PoseTest(speed, ext, tuple(sensor), tuple(unsettled), attained, sensed, delayed)
 
 
 @dataclass(frozen=True, slots=True)
 class _PathReading:
-    """The attained tool positions from the start to the end of the hold (picklable)."""
+    """The attained tool poses from the start to the end of the hold (picklable)."""
 
     def __call__(self, res: SimulationResult) -> np.ndarray:
-        return forward_kinematics(res.kinematic_arm, res.q)[:, :3, 3]
+        if res.tool_pose is not None:
+            return res.tool_pose.copy()
+        return forward_kinematics(res.kinematic_arm, res.q)
 
 
 #: Commanded points of the path test on the line P2 - P4.
@@ -396,9 +475,11 @@ def _path_test(
     commanded points, each a via point of a joint-space cubic spline (the cube's IK
     branch) retimed to ``speed`` of the joint limits; :data:`~hsarm_core.iso9283.
     ISO_PATH_CYCLES` runs; the attained path's points corresponding to the commanded
-    ones (:func:`hsarm_core.iso9283.corresponding_points`), the two end points left out
-    (the start offset may put the tool beyond the first normal plane). Returns the
-    statistics and the corresponding points, shape (cycles, m, 3) [m].
+    ones (:func:`hsarm_core.iso9283.corresponding_samples`), the two end points left out
+    (the start offset may put the tool beyond the first normal plane), and the attained
+    orientations there (:func:`~hsarm_core.iso9283.corresponding_orientations`) against
+    the cube's commanded orientation for ``AT_a`` ... ``RT_c``. Returns the statistics
+    and the corresponding points, shape (cycles, m, 3) [m].
     """
     from ..ik import inverse_kinematics_batch
     from ..trajectory import spline, time_scale
@@ -424,8 +505,18 @@ def _path_test(
         reduce=_PathReading(),
     )
     inner = c[1:-1]
-    points = np.array([corresponding_points(p, inner) for p in paths])
-    return path_statistics(points, inner), points
+    found = [corresponding_samples(p[:, :3, 3], inner) for p in paths]
+    points = np.array([f[0] for f in found])
+    rot = np.array(
+        [corresponding_orientations(p, f[1], f[2]) for p, f in zip(paths, found, strict=True)]
+    )
+    stats = path_statistics(
+        points,
+        inner,
+        attained_orientations=rot,
+        commanded_orientations=cube.orientation,
+    )
+    return stats, points
 
 
 #: Built arms of the tolerance Monte Carlo beside the calibration.
@@ -562,19 +653,27 @@ def iso9283_accuracy(
             first.sensor_unsettled,
             first.attained,
             first.sensor_attained,
+            first.sensor_delayed,
         ),
         *tests[1:],
     )
     budget: list[dict[str, Any]] = []
     if test.budget_cycles is not None:
         for j, src in enumerate((*SOURCES, None)):
-            names = SOURCE_NAMES if src is None else (src.name,)
-            t = run(
-                _sources_config(base, names),
-                test.speeds[0],
-                test.budget_cycles,
-                int(seed) * 1000 + 500 + 10 * j,
-            )
+            if src is None and set(test.sources) == set(SOURCE_NAMES):
+                t, cycles = tests[0], test.cycles  # 'all': the pose test itself
+            else:
+                names = SOURCE_NAMES if src is None else (src.name,)
+                # a systematic source alone is deterministic (every run identical, RP = 0
+                # exactly): two cycles show it; the random ones need the budget's cycles
+                systematic = src is not None and src.kind == "systematic"
+                cycles = SYSTEMATIC_CYCLES if systematic else test.budget_cycles
+                t = run(
+                    _sources_config(base, names),
+                    test.speeds[0],
+                    cycles,
+                    int(seed) * 1000 + 500 + 10 * j,
+                )
             budget.append(
                 {
                     "source": "all" if src is None else src.name,
@@ -587,9 +686,11 @@ def iso9283_accuracy(
                     "reference": "every source above at its nominal parameters"
                     if src is None
                     else src.reference,
-                    "cycles": test.budget_cycles,
+                    "cycles": cycles,
                     "speed_fraction": test.speeds[0],
                 }
             )
     cal = None if test.calibration is None else _calibration(arm, test.calibration, int(seed), q)
-    return AccuracyResult(test, cube.side, tests, tuple(budget), cal, path_points)
+    return AccuracyResult(
+        test, cube.side, tests, tuple(budget), cal, path_points, float(base.hold_time)
+    )
