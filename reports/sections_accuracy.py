@@ -345,18 +345,6 @@ def _budget(doc: Doc, sec: Section, val: Mapping[str, Any], src: Mapping[str, An
         "electrical noise beyond the stated reading noise. Parameters marked estimate "
         "are not from a data sheet (the reference says where the value comes from)."
     )
-    homing = next((r for r in rows if r.get("source") == "homing"), None)
-    if homing is not None and (_num(homing.get("RP_mm")) or 0.0) > 0:
-        sec.p(
-            html(
-                "A caveat on the RP: the homing source draws a new joint zero offset for "
-                "every visit (RP {} mm alone), as if the arm homed on its limit switches "
-                "before each; an arm homed once per test carries that offset through all "
-                "the cycles, where it moves AP and not RP. On that account the all-sources "
-                "RP is an upper bound.",
-                fmt(homing.get("RP_mm")),
-            )
-        )
     refs = [(str(src.get("robot", "source")), src.get("accuracy_mm"), src.get("repeatability_mm"))]
     for c in val.get("comparison") or []:
         if not isinstance(c, Mapping):

@@ -288,8 +288,10 @@ def test_each_systematic_source_alone_moves_ap_not_rp(batches, name):
 
 def test_the_source_method_does_not_see_the_homing_offset(batches):
     """The source read its own sensors: a zero offset moves the tool, not the reading."""
-    b = batches["homing", 1.0]
-    assert b.statistics().repeatability > 10 * b.sensor_statistics().repeatability
+    b, none = batches["homing", 1.0], batches[None]
+    moved = np.linalg.norm(b.statistics().barycentre - none.statistics().barycentre)
+    seen = np.linalg.norm(b.sensor_statistics().barycentre - none.sensor_statistics().barycentre)
+    assert moved > 10 * seen
 
 
 def test_all_sources_on_and_seeded(arm, hw, traj, base, batches):

@@ -13,9 +13,9 @@ docs/source.md §6.1). :func:`hsarm_core.iso9283.pose_statistics` turns them int
 Two kinds of source:
 
 * **random** ones draw a new realisation every run (friction variation, start offset,
-  hysteresis start state, sensor noise, homing offset): alone, they give RP > 0;
+  hysteresis start state, sensor noise): alone, they give RP > 0;
 * **systematic** ones are the same in every run of one robot (quantisation, the
-  efficiency map, the sensors' accuracy class): alone, the runs are identical (RP = 0)
+  efficiency map, the sensors' accuracy class, the homing offset): alone, the runs are identical (RP = 0)
   and they move AP only; with the random ones they also change RP.
 
 With every source off the simulation is deterministic: identical end positions, RP = 0.
@@ -209,8 +209,9 @@ SOURCES: tuple[ErrorSource, ...] = (
     ),
     ErrorSource(
         "homing",
-        "random",
-        "joint zero offset per run from homing on limit micro-switches, N(0, sigma^2)",
+        "systematic",
+        "joint zero offset of the one homing on limit micro-switches before the test "
+        "(the same in every run of one robot), N(0, sigma^2)",
         {"homing_repeatability_rad": 3e-5},
         "estimate: a precision micro-switch repeats to about 1-2 um of plunger travel, "
         "on a cam of about 50 mm radius at the joint (docs/source.md §6.5: the switches' "

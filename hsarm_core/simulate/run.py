@@ -266,7 +266,9 @@ def _source_parameters(
     h0 = np.zeros(n)
     noise = None
     if err.homing_repeatability > 0:
-        rng = np.random.default_rng([int(seed), _STREAM_HOMING])
+        # one homing per robot (the arm homes once before a test, not before each
+        # visit): drawn from the robot's calibration seed, like the sensor phase
+        rng = np.random.default_rng([int(calibration_seed), _STREAM_HOMING])
         params["zero_offset"] = err.homing_repeatability * rng.standard_normal(n)
     if err.hysteresis and not cfg.rigid:
         s = err.hysteresis_scale

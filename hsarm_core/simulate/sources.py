@@ -42,8 +42,10 @@ The sources (model; parameters; where the value comes from):
   (docs/source.md §6.5); its size is not given: the nominal 0.5 count is an estimate.
 * **Homing repeatability** (``homing_repeatability`` [rad] at the joint): the source
   homes on limit micro-switches (docs/source.md §6.5, §7) whose repeatability "limits the
-  calibration"; per run a joint zero offset drawn from N(0, sigma^2) is added to what the
-  controller measures. Nominal 3e-5 rad (an estimate: a precision micro-switch repeats
+  calibration"; a joint zero offset drawn from N(0, sigma^2) is added to what the
+  controller measures. The arm homes once before a test, not before each visit: the
+  offset is drawn from the calibration seed (one robot, one homing), the same in every
+  run of one robot, so alone it moves AP, not RP. Nominal 3e-5 rad (an estimate: a precision micro-switch repeats
   to about 1-2 um of plunger travel, on a cam of some 50 mm radius at the joint).
 
 The reading of the pose (**servo settling**) is not a plant model: :mod:`hsarm_core.
