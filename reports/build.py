@@ -219,6 +219,9 @@ def render_pdf(text: str) -> bytes:
     """The PDF of the report HTML (WeasyPrint, print stylesheet; hidden rows left out)."""
     from weasyprint import HTML
 
+    from .render import drop_tables_before_subsetting
+
+    drop_tables_before_subsetting()
     return HTML(string=print_html(text), url_fetcher=_url_fetcher(), base_url=None).write_pdf()
 
 

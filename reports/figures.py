@@ -2,7 +2,7 @@
 
 Every function takes plain data (DataFrames already read from the output folder, in SI)
 and returns a :class:`matplotlib.figure.Figure` on its own Agg canvas; axes carry their
-units (mm, deg, rpm as the labels say). :func:`to_data_uri` renders and closes a figure.
+units (mm, deg, rpm as the labels say). :func:`to_data_uri` renders a figure.
 The report's look is :func:`style`, a context manager around figure creation and
 rendering: importing this module changes no global Matplotlib state (backend, rcParams).
 """
@@ -135,9 +135,10 @@ def _row_of_panels(
 
 
 def to_data_uri(fig: Figure, dpi: int = DPI) -> str:
-    """PNG of ``fig`` as a ``data:image/png;base64,...`` URI (the figure is released).
+    """PNG of ``fig`` as a ``data:image/png;base64,...`` URI.
 
-    The PNG is RGB, without the alpha channel Matplotlib writes (the page is white): the
+    The figure is left as it is (``fig.clear()`` would cost a third as much as the drawing:
+    it rebuilds every axis' ticks); drop the reference to free it. The PNG is RGB, without the alpha channel Matplotlib writes (the page is white): the
     PDF embeds it as one image, with no soft mask to split off and compress, and it is
     compressed lightly (zlib level 1), since WeasyPrint compresses it again for the PDF.
     """
@@ -150,7 +151,6 @@ def to_data_uri(fig: Figure, dpi: int = DPI) -> str:
     rgb = Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3])
     buf = io.BytesIO()
     rgb.save(buf, format="PNG", compress_level=1)
-    fig.clear()
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
 
 

@@ -25,7 +25,7 @@ from .figures import to_data_uri
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["PdfWorker", "render_pngs", "workers"]
+__all__ = ["PdfWorker", "drop_tables_before_subsetting", "render_pngs", "workers"]
 
 #: Below this many figures a worker costs more (fork, start-up) than it saves.
 MIN_FIGURES_FOR_A_WORKER = 6
@@ -34,10 +34,14 @@ _FIGURES: Sequence[Figure] = ()  # the figures a forked worker renders (inherite
 
 
 def workers() -> int:
-    """Processes that render figures: 2 on a machine that can fork and has a core to spare
-    (2 or more cores, fewer runnable processes than cores over the last minute: on a busy
-    machine a second process only adds its start-up), else 1; ``HSARM_REPORT_WORKERS``
-    overrides (``1`` renders in this process only)."""
+    """Processes that render figures: 2 on a machine that can fork and has 2 or more cores,
+    else 1; ``HSARM_REPORT_WORKERS`` overrides (``1`` renders in this process only).
+
+    Not gated on the load average: the scheduler shares the cores among the runnable
+    processes, so on a machine busy with other work the report's two processes still get
+    about twice the CPU time of one, and forking costs a few milliseconds
+    (``benchmarks/study.py`` measures the report as it runs beside other work).
+    """
     env = os.environ.get("HSARM_REPORT_WORKERS")
     if env is not None:
         try:
@@ -47,11 +51,7 @@ def workers() -> int:
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     if "fork" not in multiprocessing.get_all_start_methods():
         return 1
-    try:
-        busy = os.getloadavg()[0]
-    except OSError:  # pragma: no cover - no load average on this system
-        busy = 0.0
-    return 2 if (cores or 1) >= 2 and busy <= (cores or 1) - 1 else 1
+    return 2 if (cores or 1) >= 2 else 1
 
 
 def _render_one(i: int) -> str:
@@ -59,7 +59,7 @@ def _render_one(i: int) -> str:
 
 
 def render_pngs(figs: Sequence[Figure]) -> list[str]:
-    """PNG data URIs of ``figs``, in order; every figure is released."""
+    """PNG data URIs of ``figs``, in order (the figures are left as they are)."""
     global _FIGURES
     n = len(figs)
     if workers() < 2 or n < MIN_FIGURES_FOR_A_WORKER:
@@ -78,10 +78,41 @@ def render_pngs(figs: Sequence[Figure]) -> list[str]:
                     uris[i] = to_data_uri(figs[i])
             for i, uri in zip(theirs, pending.get(), strict=True):
                 uris[i] = uri
-                figs[i].clear()
     finally:
         _FIGURES = ()
     return [u for u in uris if u is not None]
+
+
+def drop_tables_before_subsetting() -> None:
+    """Make fontTools delete the tables a subset drops before it reads the others (once per
+    process; the subset is the same, byte for byte).
+
+    WeasyPrint subsets each embedded font with fontTools (when HarfBuzz's subsetter is not
+    installed), dropping the ``GSUB`` and ``GPOS`` tables. fontTools 4.6x's
+    ``Subsetter.subset`` first decompiles ``GDEF``, ``GSUB`` and ``GPOS`` (to convert their
+    layout formats) and only then drops them: for the DejaVu faces of the report that is
+    about 0.15 s per face, a quarter of writing the PDF. Deleting the tables that its
+    options drop (and ``kern``, which it drops when there is a ``GPOS`` and
+    ``legacy_kern`` is off) before it starts saves that work and changes nothing else.
+    """
+    try:
+        from fontTools import subset
+    except ImportError:  # pragma: no cover - WeasyPrint requires fontTools
+        return
+    original = subset.Subsetter.subset
+    if getattr(original, "_hsarm_drops_first", False):
+        return
+
+    def subset_dropping_first(self: Any, font: Any) -> Any:
+        drop = {t.strip() for t in self.options.drop_tables}
+        drop_kern = not self.options.legacy_kern and "GPOS" in font
+        for tag in [t for t in font.keys() if t != "GlyphOrder"]:
+            if tag.strip() in drop or (tag == "kern" and drop_kern):
+                del font[tag]
+        return original(self, font)
+
+    subset_dropping_first._hsarm_drops_first = True  # type: ignore[attr-defined]
+    subset.Subsetter.subset = subset_dropping_first  # type: ignore[method-assign]
 
 
 def _pdf_worker(conn: Any, warm_up: str) -> None:  # pragma: no cover - runs in the child
