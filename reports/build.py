@@ -12,9 +12,12 @@ that refuses anything else.
 from __future__ import annotations
 
 import contextlib
+import os
 import re
+import struct
+import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -24,8 +27,9 @@ from markupsafe import Markup
 from hsarm_core.io import atomic_write_bytes, atomic_write_text
 
 from .data import OutputFolder, ReportInputError, load_output
-from .doc import Doc
+from .doc import Doc, fill_figures
 from .doc import html as markup
+from .figures import png_data_uri, png_size, to_png
 from .figures import style as figure_style
 from .sections_design import (
     decoupling_section,
@@ -152,8 +156,9 @@ def _key_results(out: OutputFolder) -> list[Markup]:
     return items
 
 
-def render_html(out: OutputFolder) -> tuple[str, dict[str, Any]]:
-    """The report as one self-contained HTML string, and build statistics."""
+def _compose(out: OutputFolder) -> tuple[Doc, str, dict[str, Any]]:
+    """The sections built and the template filled, the figures not rendered yet (each
+    figure's ``src`` a stand-in, :func:`reports.doc.figure_token`), and build statistics."""
     t0 = time.perf_counter()
     doc = Doc()
     key_results = _key_results(out)
@@ -162,8 +167,6 @@ def render_html(out: OutputFolder) -> tuple[str, dict[str, Any]]:
             build(doc, out)
         appendix_section(doc, out, {"builder": "reports.build_report"})
         references_section(doc, key_results)
-        doc.render_figures()
-    t_fig = time.perf_counter() - t0
     st = out.summary["study"]
     title = None
     if out.study and isinstance(out.study.get("report"), dict):
@@ -180,16 +183,38 @@ def render_html(out: OutputFolder) -> tuple[str, dict[str, Any]]:
         css=Markup(css),
     )
     text = unicode_units(text)
-    stats = {"figures": doc.n_figures, "tables": doc.n_tables, "content_s": t_fig}
-    return text, stats
+    stats = {
+        "figures": doc.n_figures,
+        "tables": doc.n_tables,
+        "content_s": time.perf_counter() - t0,
+    }
+    return doc, text, stats
 
 
-def _url_fetcher() -> Any:
-    """A WeasyPrint URL fetcher for ``data:`` URIs only (the report is self-contained)."""
+def render_html(out: OutputFolder) -> tuple[str, dict[str, Any]]:
+    """The report as one self-contained HTML string, and build statistics."""
+    t0 = time.perf_counter()
+    doc, text, stats = _compose(out)
+    with figure_style():
+        doc.render_figures()
+    stats["content_s"] = time.perf_counter() - t0
+    return fill_figures(text, doc.figure_sources()), stats
+
+
+def _url_fetcher(figures: Mapping[str, tuple[int, int]] | None = None) -> Any:
+    """A WeasyPrint URL fetcher for ``data:`` URIs only (the report is self-contained) and,
+    for the PDF's layout before its figures are drawn, the ``file:`` URLs of ``figures``
+    (``{url: (width, height) [px]}``), each answered with a stand-in PNG of that size (see
+    :func:`lay_out_pdf`); every other URL is refused."""
     try:
-        from weasyprint.urls import URLFetcher
+        from weasyprint.urls import URLFetcher, URLFetcherResponse
     except ImportError:  # pragma: no cover - WeasyPrint < 70
         from weasyprint import default_url_fetcher
+
+        if figures:
+            raise ReportInputError(
+                "report: figures drawn after the layout need WeasyPrint 70"
+            ) from None
 
         def fetch(url: str, *args: Any, **kwargs: Any) -> Any:
             if not url.startswith("data:"):
@@ -197,7 +222,28 @@ def _url_fetcher() -> Any:
             return default_url_fetcher(url, *args, **kwargs)
 
         return fetch
-    return URLFetcher(allowed_protocols={"data"}, fail_on_errors=True)
+    stand_ins = dict(figures or {})
+
+    class Fetcher(URLFetcher):
+        def fetch(self, url: str, headers: Any = None) -> Any:
+            if url in stand_ins:
+                body = _stand_in_png(*stand_ins[url])
+                return URLFetcherResponse(url, body, {"Content-Type": "image/png"})
+            return super().fetch(url, headers)
+
+    return Fetcher(allowed_protocols={"data"}, fail_on_errors=True)
+
+
+def _stand_in_png(width: int, height: int) -> bytes:
+    """An RGB PNG of ``width`` x ``height`` pixels, magenta (plain to see in a PDF if the
+    figure ever failed to replace it)."""
+    import io
+
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.new("RGB", (width, height), (255, 0, 255)).save(buf, format="PNG", compress_level=1)
+    return buf.getvalue()
 
 
 #: A table row the print stylesheet hides (``display: none``): a long table's rows beyond
@@ -215,22 +261,38 @@ def print_html(text: str) -> str:
     return _SCREEN_ONLY_ROW.sub("", text)
 
 
-def render_pdf(text: str) -> bytes:
-    """The PDF of the report HTML (WeasyPrint, print stylesheet; hidden rows left out)."""
+def lay_out_pdf(text: str, figures: Mapping[str, tuple[int, int]] | None = None) -> Any:
+    """The laid-out WeasyPrint document of the report HTML (print stylesheet, hidden rows
+    left out); ``write_pdf()`` of it gives the PDF.
+
+    ``figures`` (``{file URL: (width, height) [px]}``) are images that may be drawn after
+    the layout: the layout needs only their size, so each is laid out as a stand-in PNG of
+    that size, and WeasyPrint reads the file itself (a local file's image data is read
+    when the PDF is written) — so the file must exist now and hold the PNG, of exactly
+    that size and RGB, before ``write_pdf()``.
+    """
     from weasyprint import HTML
 
     from .render import drop_tables_before_subsetting
 
     drop_tables_before_subsetting()
-    return HTML(string=print_html(text), url_fetcher=_url_fetcher(), base_url=None).write_pdf()
+    fetcher = _url_fetcher(figures)
+    return HTML(string=print_html(text), url_fetcher=fetcher, base_url=None).render()
+
+
+def render_pdf(text: str) -> bytes:
+    """The PDF of the report HTML (WeasyPrint, print stylesheet; hidden rows left out)."""
+    return lay_out_pdf(text).write_pdf()
 
 
 def build_report(out_dir: str | Path, *, html: bool = True, pdf: bool = True) -> list[Path]:
     """Write ``report.html`` and/or ``report.pdf`` into a study's output folder.
 
     With two cores the PDF is made in a process forked first (:class:`reports.render.
-    PdfWorker`: WeasyPrint's import and font loading overlap the figures), the figures in
-    two processes (:func:`reports.render.render_pngs`).
+    PdfWorker`): WeasyPrint's import and font loading overlap the sections built here, and
+    its layout of the report (which needs the figures' sizes, not their pixels) the
+    figures drawn here; it draws the PDF once they are. On one core (or
+    ``HSARM_REPORT_WORKERS=1``) all is done here, in order.
 
     Reads only the folder (``summary.json``, ``tables/*.csv``, ``cases.sqlite``,
     ``study.yaml``); recomputes no design.
@@ -258,17 +320,75 @@ def build_report(out_dir: str | Path, *, html: bool = True, pdf: bool = True) ->
     css = (_HERE / "static" / "report.css").read_text(encoding="utf-8")
     with PdfWorker(css) if pdf else contextlib.nullcontext() as worker:
         out = load_output(out_dir)
-        text, _ = render_html(out)
         written = []
         target = out.path / "report.pdf"
-        if pdf and worker.active:
-            worker.submit(text, target)  # laid out there while the HTML is written here
-        if html:
-            written.append(atomic_write_text(out.path / "report.html", text))
-        if pdf:
-            if worker.active:
-                worker.result()
-            else:
+        if not (pdf and worker.active):
+            text, _ = render_html(out)
+            if html:
+                written.append(atomic_write_text(out.path / "report.html", text))
+            if pdf:
                 atomic_write_bytes(target, render_pdf(text))
+                written.append(target)
+            return written
+        if not _figures_after_layout():  # WeasyPrint < 70: the PDF waits for the figures
+            text, _ = render_html(out)
+            worker.submit(text, target)
+            if html:
+                written.append(atomic_write_text(out.path / "report.html", text))
+            worker.result()
             written.append(target)
+            return written
+        doc, text, _ = _compose(out)
+        with tempfile.TemporaryDirectory(prefix="hsarm-report-") as tmp:
+            figures = _draw_figures_beside_the_layout(doc, text, target, Path(tmp), worker)
+            text = fill_figures(text, figures)
+            if html:
+                written.append(atomic_write_text(out.path / "report.html", text))
+            worker.result()
+        written.append(target)
     return written
+
+
+def _figures_after_layout() -> bool:
+    """Whether WeasyPrint takes a URL fetcher's response with a file path (70 and later),
+    whose image data it reads when it writes the PDF (:func:`lay_out_pdf`)."""
+    try:
+        from weasyprint.urls import URLFetcherResponse  # noqa: F401
+    except ImportError:  # pragma: no cover - WeasyPrint < 70
+        return False
+    return True
+
+
+def _draw_figures_beside_the_layout(
+    doc: Doc, text: str, target: Path, tmp: Path, worker: Any
+) -> dict[int, str]:
+    """Send the PDF process the report with each figure a PNG file of ``tmp`` still to be
+    drawn (it lays the document out meanwhile, :func:`lay_out_pdf`), draw the figures here
+    into those files, and tell it to write the PDF. Returns the figures' data URIs.
+
+    Should a figure come out of another size than the one laid out (it cannot, short of a
+    Matplotlib change), the PDF process lays the report out again with the figures drawn.
+    """
+    pending = doc.take_figures()
+    urls, sizes = {}, {}
+    for fig, block in pending:
+        path = tmp / f"figure-{block['number']}.png"
+        path.touch()  # WeasyPrint reads a local image file's data only if it exists
+        urls[block["number"]] = path.as_uri()
+        sizes[path.as_uri()] = png_size(fig)
+    worker.lay_out(fill_figures(text, urls), target, sizes)
+    same_size = True
+    with figure_style():
+        for fig, block in pending:
+            png = to_png(fig)
+            same_size &= struct.unpack(">II", png[16:24]) == sizes[urls[block["number"]]]
+            part = tmp / f"part-{block['number']}.png"
+            part.write_bytes(png)
+            os.replace(part, tmp / f"figure-{block['number']}.png")
+            block["uri"] = png_data_uri(png)
+    figures = doc.figure_sources()
+    if same_size:
+        worker.draw()
+    else:  # pragma: no cover - Agg's canvas is the figure's size at its dpi
+        worker.redo(fill_figures(text, figures))
+    return figures

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import html as _html
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -20,7 +20,17 @@ from .units import fmt
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["Cell", "Doc", "Section", "column_widths", "html", "ident", "is_identifier"]
+__all__ = [
+    "Cell",
+    "Doc",
+    "Section",
+    "column_widths",
+    "figure_token",
+    "fill_figures",
+    "html",
+    "ident",
+    "is_identifier",
+]
 
 #: A token that is a name of the program (``hd_csf_25_100``, ``Solve_Succeeded``,
 #: ``iso9283.AP_mm``, ``design:start:five_bar``): no spaces, and an underscore, dot or colon
@@ -30,8 +40,22 @@ _IDENTIFIER = re.compile(r"^(?=.*[_:])[A-Za-z0-9][A-Za-z0-9_.:\-]*$")
 #: Rows of a table the PDF shows; the HTML shows every row (WeasyPrint's layout time grows
 #: with the text, and a long table is better read on screen or from its CSV).
 PRINT_MAX_ROWS = 24
+#: What a figure's ``src`` holds until its image is rendered (:func:`fill_figures`).
+_FIGURE_TOKEN = "hsarm-figure-{}"
+_FIGURE_SRC = re.compile(r'src="hsarm-figure-(\d+)"')
 #: The empty cell: nothing, or the en dash that stands for "no value".
 _EMPTY = ("", "–")
+
+
+def figure_token(number: int) -> str:
+    """The stand-in for figure ``number``'s image in the template's output."""
+    return _FIGURE_TOKEN.format(number)
+
+
+def fill_figures(text: str, sources: Mapping[int, str]) -> str:
+    """``text`` (the template's output) with figure n's ``src`` set to ``sources[n]`` (a
+    data URI for report.html, a file URL for the PDF's layout)."""
+    return _FIGURE_SRC.sub(lambda m: f'src="{sources[int(m.group(1))]}"', text)
 
 
 def is_identifier(text: str) -> bool:
@@ -110,6 +134,7 @@ class Doc:
         self.n_figures = 0
         self.n_tables = 0
         self._pending: list[tuple[Figure, dict[str, Any]]] = []
+        self._figures: list[dict[str, Any]] = []
 
     def section(self, id: str, title: str) -> Section:
         s = Section(id=id, number=len(self.sections) + 1, title=title)
@@ -117,7 +142,9 @@ class Doc:
         return s
 
     def figure(self, fig: Figure, caption: str | Markup, *, alt: str) -> dict[str, Any]:
-        """A numbered figure block; the figure is rendered to a PNG data URI and closed.
+        """A numbered figure block; the figure is rendered to a PNG later, with all the
+        others (:meth:`render_figures`); until then the block's ``uri`` is a stand-in
+        (:func:`figure_token`) that :func:`fill_figures` replaces.
 
         ``caption`` is trusted text or :class:`Markup` (see :func:`html`).
         """
@@ -128,21 +155,33 @@ class Doc:
             "id": f"fig-{self.n_figures}",
             "number": self.n_figures,
             "width_in": round(width_in, 2),
-            "uri": "",
+            "uri": figure_token(self.n_figures),
             "caption": _trusted(caption),
             "alt": alt,
         }
         self._pending.append((fig, block))
+        self._figures.append(block)
         return block
+
+    def take_figures(self) -> list[tuple[Figure, dict[str, Any]]]:
+        """The figures not rendered yet with their blocks, in order; the document forgets
+        them (the caller renders them and sets each block's ``uri``)."""
+        pending, self._pending = self._pending, []
+        return pending
 
     def render_figures(self) -> None:
         """Render every figure made so far to its PNG data URI, once, for HTML and PDF alike
-        (:func:`reports.render.render_pngs`: in two processes when there are many)."""
+        (:func:`reports.render.render_pngs`: in two processes when there are many), into
+        each block's ``uri``."""
         from .render import render_pngs
 
-        pending, self._pending = self._pending, []
+        pending = self.take_figures()
         for (_, block), uri in zip(pending, render_pngs([f for f, _ in pending]), strict=True):
             block["uri"] = uri
+
+    def figure_sources(self) -> dict[int, str]:
+        """``{figure number: its block's uri}`` of every figure (for :func:`fill_figures`)."""
+        return {b["number"]: b["uri"] for b in self._figures}
 
     def table(
         self,

@@ -39,8 +39,11 @@ __all__ = [
     "envelope_figure",
     "error_figure",
     "pareto_figure",
+    "png_data_uri",
+    "png_size",
     "style",
     "to_data_uri",
+    "to_png",
     "trajectories_figure",
     "trajectory_figure",
     "workspace_map_figure",
@@ -134,13 +137,23 @@ def _row_of_panels(
     return axes, caxes
 
 
-def to_data_uri(fig: Figure, dpi: int = DPI) -> str:
-    """PNG of ``fig`` as a ``data:image/png;base64,...`` URI.
+def png_size(fig: Figure, dpi: int = DPI) -> tuple[int, int]:
+    """``(width, height)`` [px] of the PNG :func:`to_png` makes of ``fig`` (Agg's canvas:
+    the figure's size at ``dpi``, truncated as Agg does), known before it is drawn; sets
+    the figure's dpi."""
+    fig.set_dpi(dpi)
+    w, h = fig.bbox.size
+    return int(w), int(h)
+
+
+def to_png(fig: Figure, dpi: int = DPI) -> bytes:
+    """PNG of ``fig``, of :func:`png_size` pixels.
 
     The figure is left as it is (``fig.clear()`` would cost a third as much as the drawing:
-    it rebuilds every axis' ticks); drop the reference to free it. The PNG is RGB, without the alpha channel Matplotlib writes (the page is white): the
-    PDF embeds it as one image, with no soft mask to split off and compress, and it is
-    compressed lightly (zlib level 1), since WeasyPrint compresses it again for the PDF.
+    it rebuilds every axis' ticks); drop the reference to free it. The PNG is RGB,
+    without the alpha channel Matplotlib writes (the page is white): the PDF embeds it as
+    one image, with no soft mask to split off and compress, and it is compressed lightly
+    (zlib level 1), since WeasyPrint compresses it again for the PDF.
     """
     from PIL import Image
 
@@ -151,7 +164,17 @@ def to_data_uri(fig: Figure, dpi: int = DPI) -> str:
     rgb = Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3])
     buf = io.BytesIO()
     rgb.save(buf, format="PNG", compress_level=1)
-    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+    return buf.getvalue()
+
+
+def png_data_uri(png: bytes) -> str:
+    """``data:image/png;base64,...`` of PNG bytes."""
+    return "data:image/png;base64," + base64.b64encode(png).decode("ascii")
+
+
+def to_data_uri(fig: Figure, dpi: int = DPI) -> str:
+    """PNG of ``fig`` (:func:`to_png`) as a ``data:image/png;base64,...`` URI."""
+    return png_data_uri(to_png(fig, dpi))
 
 
 # --- workspace maps -------------------------------------------------------------------------

@@ -116,19 +116,32 @@ def drop_tables_before_subsetting() -> None:
 
 
 def _pdf_worker(conn: Any, warm_up: str) -> None:  # pragma: no cover - runs in the child
-    from .build import render_pdf
+    from .build import lay_out_pdf, render_pdf
 
     try:
         render_pdf(warm_up)  # WeasyPrint imported, fonts found and loaded
     except Exception:
         pass
     try:
-        text, path = conn.recv()
-        if text is None:
+        message = conn.recv()
+        if message[0] == "pdf":
+            _, text, path = message
+            pdf = render_pdf(text)
+        elif message[0] == "layout":
+            _, text, path, figures = message
+            document = lay_out_pdf(text, figures)
+            go = conn.recv()
+            if go[0] == "draw":
+                pdf = document.write_pdf()
+            elif go[0] == "pdf":
+                pdf = render_pdf(go[1])
+            else:
+                return
+        else:
             return
         from hsarm_core.io import atomic_write_bytes
 
-        atomic_write_bytes(Path(path), render_pdf(text))
+        atomic_write_bytes(Path(path), pdf)
         conn.send(("ok", ""))
     except BaseException as exc:
         conn.send(("error", f"{type(exc).__name__}: {exc}"))
@@ -137,12 +150,15 @@ def _pdf_worker(conn: Any, warm_up: str) -> None:  # pragma: no cover - runs in 
 
 
 class PdfWorker:
-    """A forked process that writes ``report.pdf`` from the HTML :meth:`submit` sends.
+    """A forked process that writes ``report.pdf``.
 
-    Use as a context manager; :meth:`result` waits and raises
-    :class:`reports.data.ReportInputError` with the child's one-line reason if it failed.
-    When forking is not worth it (:func:`workers` is 1) nothing is started and
-    :attr:`active` is False: the caller renders the PDF itself.
+    Either :meth:`submit` sends it the finished HTML, or :meth:`lay_out` sends it the HTML
+    with figures still to be drawn into PNG files (:func:`reports.build.lay_out_pdf`) and
+    :meth:`draw` (or :meth:`redo` with the finished HTML) follows once they are. Use as a
+    context manager; :meth:`result` waits and raises :class:`reports.data.ReportInputError`
+    with the child's one-line reason if it failed. When forking is not worth it
+    (:func:`workers` is 1) nothing is started and :attr:`active` is False: the caller
+    renders the PDF itself.
     """
 
     def __init__(self, css: str) -> None:
@@ -156,9 +172,29 @@ class PdfWorker:
             self._proc.start()
             child.close()
 
-    def submit(self, text: str, path: Path) -> None:
+    def _send(self, message: tuple[Any, ...]) -> None:
         assert self._conn is not None
-        self._conn.send((text, str(path)))
+        try:
+            self._conn.send(message)
+        except (BrokenPipeError, OSError):
+            pass  # the child has ended: :meth:`result` reads why
+
+    def submit(self, text: str, path: Path) -> None:
+        """Write the PDF of the finished report HTML ``text`` to ``path``."""
+        self._send(("pdf", text, str(path)))
+
+    def lay_out(self, text: str, path: Path, figures: dict[str, tuple[int, int]]) -> None:
+        """Lay out ``text`` whose ``figures`` (``{file URL: (width, height) [px]}``) are
+        still being drawn; the PDF goes to ``path`` after :meth:`draw` or :meth:`redo`."""
+        self._send(("layout", text, str(path), figures))
+
+    def draw(self) -> None:
+        """The figures' files are written: draw and write the PDF laid out."""
+        self._send(("draw",))
+
+    def redo(self, text: str) -> None:
+        """Forget the layout; write the PDF of the finished report HTML ``text``."""
+        self._send(("pdf", text))
 
     def result(self) -> None:
         from .data import ReportInputError
@@ -177,10 +213,7 @@ class PdfWorker:
 
     def __exit__(self, *exc: object) -> None:
         if self._proc is not None and self._proc.is_alive():
-            try:
-                self._conn.send((None, ""))
-            except (BrokenPipeError, OSError):
-                pass
+            self._send(("quit",))
             self._proc.join(timeout=5)
             if self._proc.is_alive():
                 self._proc.terminate()
