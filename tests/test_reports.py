@@ -687,3 +687,71 @@ def test_the_pdf_copy_leaves_out_only_the_rows_print_hides():
         '<tr class="screen-only"><td>c</td></tr></table>'
     )
     assert print_html(text) == '<table><tr class="pass"><td>b</td></tr></table>'
+
+
+def _page_pixels(path: Path) -> list[np.ndarray]:
+    doc = pdfium.PdfDocument(str(path))
+    try:
+        return [np.asarray(doc[i].render(scale=0.8).to_pil().convert("RGB")) for i in range(len(doc))]
+    finally:
+        doc.close()
+
+
+def test_the_pdf_laid_out_before_its_figures_are_drawn_is_the_one_process_pdf(
+    bare, copy_of, monkeypatch
+):
+    """The PDF process lays the report out while the figures are drawn (stand-in images of
+    their size, the figure files read when the PDF is written): its pages are pixel for
+    pixel those of the PDF made in one process, with no stand-in (magenta) left, and
+    report.html is the same byte for byte, also when built twice."""
+    folder = copy_of(bare)
+    monkeypatch.setenv("HSARM_REPORT_WORKERS", "1")
+    build_report(folder)
+    html, a = (folder / "report.html").read_bytes(), _page_pixels(folder / "report.pdf")
+    monkeypatch.setenv("HSARM_REPORT_WORKERS", "2")
+    build_report(folder)
+    assert (folder / "report.html").read_bytes() == html
+    b = _page_pixels(folder / "report.pdf")
+    build_report(folder, pdf=False)
+    assert (folder / "report.html").read_bytes() == html
+    assert len(a) == len(b)
+    for i, (x, y) in enumerate(zip(a, b, strict=True), start=1):
+        assert x.shape == y.shape and np.array_equal(x, y), f"page {i} differs"
+        magenta = (x[..., 0] > 240) & (x[..., 1] < 15) & (x[..., 2] > 240)
+        assert magenta.sum() < 50, f"page {i} shows a stand-in image"
+
+
+def test_fonttools_drops_the_dropped_tables_first_with_the_same_subset():
+    """reports.render.drop_tables_before_subsetting changes how fast fontTools subsets a
+    font, not the subset: every table comes out byte for byte the same."""
+    import io
+
+    import matplotlib.font_manager
+    from fontTools import subset
+    from fontTools.ttLib import TTFont
+
+    from reports.render import drop_tables_before_subsetting
+
+    path = matplotlib.font_manager.findfont("DejaVu Sans")
+    data = Path(path).read_bytes()
+
+    def subset_tables(method) -> dict[str, bytes]:
+        options = subset.Options(retain_gids=True, passthrough_tables=True, hinting=False)
+        options.drop_tables += ["GSUB", "GPOS", "SVG"]
+        options.recalc_timestamp = False
+        sub = subset.Subsetter(options)
+        sub.populate(unicodes=[ord(c) for c in "hsarm report 0.786 N m [kg m²] θ"])
+        font = TTFont(io.BytesIO(data), recalcTimestamp=False)
+        method(sub, font)
+        out = io.BytesIO()
+        font.save(out)
+        saved = TTFont(io.BytesIO(out.getvalue()))
+        return {t: saved.reader[t] for t in saved.reader.keys()}
+
+    original = subset.Subsetter.subset
+    drop_tables_before_subsetting()
+    faster = subset.Subsetter.subset
+    assert faster is not original and getattr(faster, "_hsarm_drops_first", False)
+    before, after = subset_tables(original), subset_tables(faster)
+    assert "GPOS" not in after and "GSUB" not in after
+    assert before == after
