@@ -1,15 +1,20 @@
-"""Figures to PNG data URIs, once for the HTML and the PDF, in two processes when it pays;
-the PDF in a process started first.
-
-Matplotlib's Agg rendering is the report's largest cost after WeasyPrint's layout. The
-figures are built in this process; :func:`render_pngs` then renders them here and, when
-there are enough of them and a second core, in one forked worker that inherits the built
-figures (nothing is pickled but the PNG bytes coming back). Without ``fork`` (or with a
-single core, or ``HSARM_REPORT_WORKERS=1``) everything is rendered here, in order.
+"""The report's processes: the PDF's, forked first, and figures rendered in two processes.
 
 :class:`PdfWorker` is the PDF's process: forked before anything else, it imports WeasyPrint
-and loads the report's fonts while this process reads the folder and draws the figures,
-then lays out the HTML it is sent and writes the PDF.
+and loads the report's fonts while this process reads the folder and builds the sections.
+It is then sent the filled template with every figure's image a PNG file still to be drawn
+(:func:`reports.build.lay_out_pdf`) and lays the document out while this process draws the
+figures into those files; told they are written, it writes the PDF. WeasyPrint's layout
+(the largest cost) and Matplotlib's Agg rendering (the next) so run side by side.
+
+:func:`render_pngs` renders figures for the HTML alone (``build_report(pdf=False)``,
+:func:`reports.build.render_html`): here and, when there are enough of them and a second
+core, in one forked worker that inherits the built figures (nothing is pickled but the
+PNG bytes coming back). Without ``fork`` (or with a single core, or
+``HSARM_REPORT_WORKERS=1``) everything is rendered here, in order.
+
+:func:`drop_tables_before_subsetting` spares fontTools work it throws away when
+WeasyPrint subsets the fonts.
 """
 
 from __future__ import annotations

@@ -692,7 +692,9 @@ def test_the_pdf_copy_leaves_out_only_the_rows_print_hides():
 def _page_pixels(path: Path) -> list[np.ndarray]:
     doc = pdfium.PdfDocument(str(path))
     try:
-        return [np.asarray(doc[i].render(scale=0.8).to_pil().convert("RGB")) for i in range(len(doc))]
+        return [
+            np.asarray(doc[i].render(scale=0.8).to_pil().convert("RGB")) for i in range(len(doc))
+        ]
     finally:
         doc.close()
 
