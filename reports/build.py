@@ -12,6 +12,7 @@ that refuses anything else.
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import re
 import struct
@@ -271,13 +272,53 @@ def lay_out_pdf(text: str, figures: Mapping[str, tuple[int, int]] | None = None)
     when the PDF is written) — so the file must exist now and hold the PNG, of exactly
     that size and RGB, before ``write_pdf()``.
     """
-    from weasyprint import HTML
-
     from .render import drop_tables_before_subsetting
 
     drop_tables_before_subsetting()
     fetcher = _url_fetcher(figures)
-    return HTML(string=print_html(text), url_fetcher=fetcher, base_url=None).render()
+    return _report_html_class()(
+        string=print_html(text), url_fetcher=fetcher, base_url=None
+    ).render()
+
+
+#: The user-agent rules of pseudo-elements that match every element and that the report
+#: never has (footnotes, notes), one rule a line in WeasyPrint's ``html5_ua.css``.
+_UNUSED_UA_RULE = re.compile(r"::(?:footnote|note)-[a-z-]+ \{[^{}]*\}")
+
+
+@functools.cache
+def _report_html_class() -> type:
+    """``weasyprint.HTML`` with its user-agent stylesheet less the rules that give every
+    element pseudo-elements the report never has: ``::footnote-call``,
+    ``::footnote-marker``, ``::note-call``, ``::note-marker``, ``::note-callback`` (the
+    report has no footnotes) and ``::marker`` on elements other than ``li`` and
+    ``summary`` (the only list items). WeasyPrint computes a style for each pseudo-element
+    of each element a rule matches: those are nine in ten of the styles it computes for
+    the report, a quarter of its layout time. The pages come out the same, pixel for
+    pixel (``tests/test_reports.py``). ``weasyprint.HTML`` itself if its stylesheet is
+    not as expected (another WeasyPrint).
+    """
+    from weasyprint import CSS, HTML
+
+    try:
+        import weasyprint.html as ua
+    except ImportError:  # pragma: no cover
+        return HTML
+    text = getattr(ua, "UA", None)
+    counter = getattr(ua, "UA_COUNTER_STYLE", None)
+    if not isinstance(text, str) or counter is None or not hasattr(HTML, "_ua_stylesheets"):
+        return HTML  # pragma: no cover - another WeasyPrint
+    lean, n_rules = _UNUSED_UA_RULE.subn("", text)
+    lean, n_marker = re.subn(r"(?m)^::marker \{", "li::marker, summary::marker {", lean)
+    if n_rules != 5 or n_marker != 1:
+        return HTML  # pragma: no cover - another WeasyPrint
+    sheet = CSS(string=lean, counter_style=counter)
+
+    class ReportHTML(HTML):
+        def _ua_stylesheets(self, forms: bool = False) -> list[Any]:
+            return [sheet, *super()._ua_stylesheets(forms)[1:]]
+
+    return ReportHTML
 
 
 def render_pdf(text: str) -> bytes:

@@ -117,6 +117,7 @@ def drop_tables_before_subsetting() -> None:
         return original(self, font)
 
     subset_dropping_first._hsarm_drops_first = True  # type: ignore[attr-defined]
+    subset_dropping_first.__wrapped__ = original  # type: ignore[attr-defined]
     subset.Subsetter.subset = subset_dropping_first  # type: ignore[method-assign]
 
 

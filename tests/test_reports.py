@@ -705,7 +705,8 @@ def test_the_pdf_laid_out_before_its_figures_are_drawn_is_the_one_process_pdf(
     """The PDF process lays the report out while the figures are drawn (stand-in images of
     their size, the figure files read when the PDF is written): its pages are pixel for
     pixel those of the PDF made in one process, with no stand-in (magenta) left, and
-    report.html is the same byte for byte, also when built twice."""
+    report.html is the same byte for byte, also when built twice. Both PDFs are those of
+    WeasyPrint's own user-agent stylesheet."""
     folder = copy_of(bare)
     monkeypatch.setenv("HSARM_REPORT_WORKERS", "1")
     build_report(folder)
@@ -716,6 +717,16 @@ def test_the_pdf_laid_out_before_its_figures_are_drawn_is_the_one_process_pdf(
     b = _page_pixels(folder / "report.pdf")
     build_report(folder, pdf=False)
     assert (folder / "report.html").read_bytes() == html
+    # the lean user-agent stylesheet (reports.build._report_html_class) changes no pixel
+    from weasyprint import HTML
+
+    from reports.build import _report_html_class, _url_fetcher, print_html
+
+    assert _report_html_class() is not HTML  # this WeasyPrint's stylesheet is as expected
+    plain = HTML(string=print_html(html.decode()), url_fetcher=_url_fetcher(), base_url=None)
+    (folder / "plain.pdf").write_bytes(plain.write_pdf())
+    c = _page_pixels(folder / "plain.pdf")
+    assert len(c) == len(a) and all(np.array_equal(x, z) for x, z in zip(a, c, strict=True))
     assert len(a) == len(b)
     for i, (x, y) in enumerate(zip(a, b, strict=True), start=1):
         assert x.shape == y.shape and np.array_equal(x, y), f"page {i} differs"
@@ -750,10 +761,10 @@ def test_fonttools_drops_the_dropped_tables_first_with_the_same_subset():
         saved = TTFont(io.BytesIO(out.getvalue()))
         return {t: saved.reader[t] for t in saved.reader.keys()}
 
-    original = subset.Subsetter.subset
-    drop_tables_before_subsetting()
+    drop_tables_before_subsetting()  # once per process: a report may have been built
     faster = subset.Subsetter.subset
-    assert faster is not original and getattr(faster, "_hsarm_drops_first", False)
+    assert getattr(faster, "_hsarm_drops_first", False)
+    original = faster.__wrapped__
     before, after = subset_tables(original), subset_tables(faster)
     assert "GPOS" not in after and "GSUB" not in after
     assert before == after
