@@ -6,7 +6,8 @@
 (A4, page numbers, captions, no page breaks inside table rows and figures), the PDF. Both
 files are written atomically (temporary file + rename). The HTML is self-contained: its
 only references are ``data:`` URIs and in-page anchors; WeasyPrint is given a URL fetcher
-that refuses anything else.
+that refuses anything else but, when it lays the PDF out while the figures are drawn
+(:func:`build_report` on two cores), the figures' own PNG files in a temporary folder.
 """
 
 from __future__ import annotations
