@@ -67,7 +67,13 @@ def main() -> None:
         print(f"  {phase:<10} {statistics.median(p[phase] for p in phases):8.3f} s")
     run, report = statistics.median(runs), statistics.median(reports)
     print(f"  {'total':<10} {run:8.3f} s wall (process start, imports and JIT included)")
-    print(f"hsarm report of that folder, median of {args.repeats}: {report:8.3f} s wall")
+    sys.path.insert(0, str(ROOT))
+    from reports.render import workers
+
+    print(
+        f"hsarm report of that folder, median of {args.repeats}: {report:8.3f} s wall "
+        f"({workers()} process(es): reports.render.workers(); HSARM_REPORT_WORKERS overrides)"
+    )
     ratio = report / run
     verdict = "meets it" if ratio <= REPORT_TO_RUN_TARGET else "misses it"
     print(f"report / run = {ratio:.3f} against the target {REPORT_TO_RUN_TARGET:.2f} ({verdict})")

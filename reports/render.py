@@ -39,13 +39,14 @@ _FIGURES: Sequence[Figure] = ()  # the figures a forked worker renders (inherite
 
 
 def workers() -> int:
-    """Processes that render figures: 2 on a machine that can fork and has 2 or more cores,
-    else 1; ``HSARM_REPORT_WORKERS`` overrides (``1`` renders in this process only).
+    """Processes that build the report: 2 on a machine that can fork, has 2 or more cores
+    and a core to spare (fewer runnable processes than cores over the last minute), else
+    1; ``HSARM_REPORT_WORKERS`` overrides (``1``: everything in this process, in order).
 
-    Not gated on the load average: the scheduler shares the cores among the runnable
-    processes, so on a machine busy with other work the report's two processes still get
-    about twice the CPU time of one, and forking costs a few milliseconds
-    (``benchmarks/study.py`` measures the report as it runs beside other work).
+    On a busy machine a second process only adds its own work (about a second of CPU
+    time: the PDF process's start and warm-up, pages copied after the fork): the
+    scheduler shares the cores among sessions (Linux's autogroups), not processes, so
+    the report's two processes then get no more CPU time than one.
     """
     env = os.environ.get("HSARM_REPORT_WORKERS")
     if env is not None:
@@ -56,7 +57,11 @@ def workers() -> int:
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     if "fork" not in multiprocessing.get_all_start_methods():
         return 1
-    return 2 if (cores or 1) >= 2 else 1
+    try:
+        busy = os.getloadavg()[0]
+    except OSError:  # pragma: no cover - no load average on this system
+        busy = 0.0
+    return 2 if (cores or 1) >= 2 and busy <= (cores or 1) - 1 else 1
 
 
 def _render_one(i: int) -> str:
