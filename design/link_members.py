@@ -14,11 +14,17 @@ rectangular one) are parameters of their own, named ``<size>_<link id>`` (e.g.
 ``outer_diameter_5``, ``wall_5``) [m], fixed or decision variables; written over the
 scalar backend, so CasADi symbols pass and IPOPT gets exact derivatives. A counterweight
 stays the mechanism's explicit point mass ``mc``/``rc`` (a body of its own in the arm).
+
+:func:`member_springs` maps the member links of a design to the links' springs of
+:mod:`hsarm_core.stiffness` (:class:`~hsarm_core.stiffness.LinkBeam`,
+:class:`~hsarm_core.stiffness.CouplerPath`), numeric or symbolic: the one map both the
+optimiser's natural-frequency constraint (:class:`design.objectives.NaturalFrequencyLimit`)
+and the summary's stiffness block (``hsarm.arm_measures.member_links``) use.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -26,10 +32,11 @@ from hsarm_core import backend as B
 from hsarm_core.errors import ModelError
 from hsarm_core.materials import material
 from hsarm_core.members import Member, MountedPart, RectangularTube, RoundTube
+from hsarm_core.stiffness import CouplerPath, Link, LinkBeam
 
 from .mechanisms import Mechanism
 
-__all__ = ["SECTION_SIZES", "MemberLink"]
+__all__ = ["SECTION_SIZES", "MemberLink", "member_springs"]
 
 SectionKind = Literal["round", "rectangular"]
 SECTION_SIZES: dict[str, tuple[str, ...]] = {
@@ -104,3 +111,54 @@ class MemberLink:
             (f"{p['wall']} <= {p[s]}/2", B.sub(params[p["wall"]], B.mul(0.5, params[p[s]])))
             for s in outer
         ]
+
+
+def member_springs(
+    mechanism: Mechanism, members: Sequence[MemberLink], params: Mapping[str, Any]
+) -> tuple[list[Link], tuple[str, ...]]:
+    """The compliant links of a design: its member links as ``hsarm_core.stiffness`` springs.
+
+    The upper arm a :class:`~hsarm_core.stiffness.LinkBeam` on actuator 2 (index 1), the
+    forearm one on actuator 3 (index 2); in a parallel drive, each coupler a
+    :class:`~hsarm_core.stiffness.CouplerPath` of actuator 3 kept parallel to the upper
+    arm: the crank's lever ``l3`` (the six-bar's second coupler: its lever ``l6p`` on the
+    crank's extension, the crank's section), the coupler's stretch, the forearm's lever
+    (the forearm's section). A link given lumped (no section) is rigid, and so is a
+    coupler path missing the crank's or the forearm's member. Indices are the arm's
+    actuators (0-based, joint 1 = 0).
+
+    Parameters
+    ----------
+    mechanism : Mechanism
+    members : sequence of MemberLink
+    params : mapping
+        Every parameter (fixed and variable, member sizes included), floats or CasADi
+        symbols (then the springs' compliances are CasADi expressions of the sizes).
+
+    Returns
+    -------
+    links : list of LinkBeam or CouplerPath
+    rigid : tuple of str
+        The mechanism's link ids given lumped (rigid in this model).
+    """
+    by_role = {mechanism.link(ml.link).role: ml.member(mechanism, params) for ml in members}
+    links: list[Link] = []
+    for role, actuator in (("upper_arm", 1), ("forearm", 2)):
+        if role in by_role:
+            links.append(LinkBeam(by_role[role], actuator))
+    rigid = tuple(lk.id for lk in mechanism.links if lk.role not in by_role)
+    crank = next((lk for lk in mechanism.links if lk.role == "crank"), None)
+    for lk in mechanism.links:
+        if lk.role not in ("coupler", "second_coupler"):
+            continue
+        if lk.role not in by_role or "crank" not in by_role or "forearm" not in by_role:
+            continue
+        lever = params[crank.length] if lk.role == "coupler" else params["l6p"]
+        lever = lever if B.is_casadi(lever) else float(lever)
+        links.append(
+            CouplerPath(
+                by_role["crank"], by_role[lk.role], by_role["forearm"], lever, 2, 1,
+                name=f"{lk.role.replace('_', ' ')} {lk.id} path",
+            )
+        )  # fmt: skip
+    return links, rigid

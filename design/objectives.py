@@ -271,6 +271,9 @@ class Evaluation:
         Motor-side inertia per actuator (default 0).
     whole_arm : WholeArmModel, optional
         Needed by the ``whole_arm_*`` objectives (:attr:`whole_arm_views`).
+    members : sequence of design.link_members.MemberLink, optional
+        The links given as members (their sections: the natural-frequency constraint's
+        link springs); their sizes are in :attr:`design_parameters`.
 
     Quantities are computed once and cached (``H``, ``cartesian``, ``power``).
     """
@@ -285,9 +288,11 @@ class Evaluation:
         gear_ratios: Sequence[float] | None = None,
         rotor_inertias: Sequence[float] | None = None,
         whole_arm: WholeArmModel | None = None,
+        members: Sequence[Any] = (),
     ):
         self.mechanism = mechanism
         self.whole_arm = whole_arm
+        self.members = tuple(members)
         self.design_parameters: dict[str, Any] = dict(params)
         self.params = mechanism.resolve(params)
         self.workspace = workspace
@@ -946,12 +951,18 @@ class _Entries2:
         return self.rows[ij[0]][ij[1]]
 
 
-def _first_frequency_2x2(H: InertiaEntries, k: Sequence[float]) -> Any:
-    """Lowest root of ``det(K - w^2 H) = 0`` as a frequency [Hz], per point (closed form)."""
+def _first_frequency_2x2(H: InertiaEntries, k: Sequence[Any]) -> Any:
+    """Lowest root of ``det(K - w^2 H) = 0`` as a frequency [Hz], per point (closed form).
+
+    ``a w^4 + b w^2 + c = 0`` with ``a = det H``, ``b = -(k1 H22 + k2 H11)``,
+    ``c = k1 k2``; the lower root in the cancellation-free form
+    ``w^2 = 2 c / (-b + sqrt(b^2 - 4 a c))``. ``k`` floats or (per point) arrays /
+    CasADi columns.
+    """
     a = H.h11 * H.h22 - B.mul(H.h12, H.h12)
     b = -(B.mul(k[0], H.h22) + B.mul(k[1], H.h11))
-    c = float(k[0] * k[1])
-    lam = (-b - B.sqrt(b * b - 4.0 * a * c)) / (2.0 * a)
+    c = B.mul(k[0], k[1])
+    lam = 2.0 * c / (-b + B.sqrt(b * b - 4.0 * a * c))
     return B.sqrt(lam) / (2.0 * math.pi)
 
 
@@ -960,13 +971,29 @@ class NaturalFrequencyLimit(ConstraintSpec):
     """First natural frequency of the joints 2-3 drive ``>= min_frequency_hz``.
 
     ``K v = w^2 H v`` with H the joints 2-3 inertia in actuator coordinates (the whole
-    arm's, :mod:`design.whole_arm`, when the evaluation has a whole-arm model, else the
-    drive links' (2.5.1)-(2.5.3)) and ``K = diag(k2, k3)`` the actuators' drive
-    stiffness [N m/rad] (the wrist and the base rigid, the links rigid). The reflected
-    rotor inertia is left out of H: with the motor held by its servo loop the rotor is on
-    the far side of the spring (the model of :mod:`hsarm_core.stiffness`). Smooth form:
-    the pivots of ``K - w_min^2 H`` (:func:`hsarm_core.stiffness.frequency_margins`,
-    Sylvester's law of inertia) ``>= 0`` at every point, scaled by ``k``.
+    arm's, :mod:`design.whole_arm`, at every point, wrist sample and payload sample, when
+    the evaluation has a whole-arm model, else the drive links' (2.5.1)-(2.5.3)) and
+    ``K = diag(1 / c2, 1 / c3)``, the compliance of each actuator the model of
+    :mod:`hsarm_core.stiffness` (the summary's): the drive at its stiffness ``k_j``
+    [N m/rad] (the harmonic drive's softest slope K1: its tangent at zero torque) **in
+    series** with the link members it carries (a :class:`~hsarm_core.stiffness.LinkBeam`
+    ``3 E I / L`` of the upper arm on actuator 2 and of the forearm on actuator 3; a
+    parallel drive's :class:`~hsarm_core.stiffness.CouplerPath` s on actuator 3: levers'
+    bending and the coupler's stretch at the transmission angle, paths in parallel),
+    ``c_j = 1 / k_j + c_link,j`` by :func:`hsarm_core.stiffness.link_compliances`, the
+    springs from :func:`design.link_members.member_springs` (the same map as the
+    summary's ``hsarm.arm_measures.member_links``). The member sizes enter symbolically,
+    so IPOPT gets exact derivatives. A link **given lumped** (no section, the thesis
+    study) is **rigid** here, as in the summary: with no member links ``K = diag(k2, k3)``,
+    the behaviour before member links. The wrist and the base are locked (rigid); the
+    reflected rotor inertia is left out of H: with the motor held by its servo loop the
+    rotor is on the far side of the spring. So the value equals
+    :func:`hsarm_core.stiffness.first_natural_frequency` of the designed arm with joints
+    1 and 4-6 rigid, drives 2-3 at ``k`` and the same links (tested to 1e-9); the
+    summary's figure differs only by the flexible base and wrist drives and the tangent
+    stiffness at the static torque (stiffer than K1). Smooth form: the pivots of
+    ``K - w_min^2 H`` (:func:`hsarm_core.stiffness.frequency_margins`, Sylvester's law of
+    inertia) ``>= 0`` at every point, scaled by ``k``.
     """
 
     kind: ClassVar[str] = "natural_frequency"
@@ -985,19 +1012,37 @@ class NaturalFrequencyLimit(ConstraintSpec):
             )
         object.__setattr__(self, "stiffness_nm_per_rad", k)
 
+    def stiffnesses(self, ev: Evaluation, view: Evaluation) -> list[Any]:
+        """``[1 / c2, 1 / c3]`` [N m/rad] at the points of ``view`` (class docstring)."""
+        from hsarm_core.stiffness import link_compliances
+
+        from .link_members import member_springs
+
+        k = self.stiffness_nm_per_rad
+        if not ev.members:
+            return list(k)
+        links, _ = member_springs(ev.mechanism, ev.members, ev.design_parameters)
+        if not links:
+            return list(k)
+        c = link_compliances(links, [view.theta1, view.theta2, view.theta3])
+        return [1.0 / B.add(1.0 / kj, cj) for kj, cj in zip(k, c[1:3], strict=True)]
+
     def entries(self, ev: Evaluation) -> list[ConstraintEntry]:
         from hsarm_core.stiffness import frequency_margins
 
         k = self.stiffness_nm_per_rad
         if ev.whole_arm is not None:  # the rotors sit beyond the springs (servo-held)
             r2, r3 = (float(x) for x in ev.whole_arm.reflected)
-            Hs = [InertiaEntries(v.H.h11 - r2, v.H.h12, v.H.h22 - r3) for v in ev.whole_arm_views]
+            views = [
+                (InertiaEntries(v.H.h11 - r2, v.H.h12, v.H.h22 - r3), v) for v in ev.whole_arm_views
+            ]
         else:
-            Hs = [ev.H]
-        value = _worst([_min(_first_frequency_2x2(H, k)) for H in Hs], _min)
+            views = [(ev.H, ev)]
+        Ks = [self.stiffnesses(ev, v) for _, v in views]
+        value = _worst([_min(_first_frequency_2x2(H, K)) for (H, _), K in zip(views, Ks)], _min)
         le = []
-        for H in Hs:
-            D = frequency_margins(_Entries2(H), list(k), self.min_frequency_hz)
+        for (H, _), K in zip(views, Ks, strict=True):
+            D = frequency_margins(_Entries2(H), K, self.min_frequency_hz)
             le += [-d / kj for d, kj in zip(D, k, strict=True)]
         label = "first natural frequency of joints 2-3"
         return [ConstraintEntry(self.kind, label, value, float(self.min_frequency_hz), ">=",

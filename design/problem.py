@@ -465,6 +465,7 @@ class DesignProblem:
             gear_ratios=self.gear_ratios,
             rotor_inertias=self.rotor_inertias,
             whole_arm=self.whole_arm,
+            members=self.members,
         )
         ev.design_parameters = dict(params)
         return ev

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from design.handoff import designed_arm
+from design.link_members import member_springs
 from design.objectives import Evaluation, whole_arm_measures
 from design.problem import DesignProblem
 from hsarm_core import stiffness as stf
@@ -87,37 +88,12 @@ def whole_arm_block(
 
 
 def member_links(problem: DesignProblem, params: dict[str, float]) -> tuple[list[stf.Link], str]:
-    """The compliant links of a design: its member links as ``hsarm_core.stiffness`` springs.
+    """The compliant links of a design (:func:`design.link_members.member_springs`).
 
-    The upper arm a :class:`~hsarm_core.stiffness.LinkBeam` on actuator 2 (index 1), the
-    forearm one on actuator 3 (index 2); in a parallel drive, each coupler a
-    :class:`~hsarm_core.stiffness.CouplerPath` of actuator 3 kept parallel to the upper
-    arm: the crank's lever ``l3`` (the six-bar's second coupler: its lever ``l6p`` on the
-    crank's extension, the crank's section), the coupler's stretch, the forearm's lever
-    (the forearm's section). A link given lumped (no section) is rigid, and so is a
-    coupler path missing the crank's or the forearm's member. Returns the links and a
-    sentence saying which parts are rigid.
+    The same map the optimiser's natural-frequency constraint uses. Returns the links
+    and a sentence saying which parts are rigid (links given lumped, no section).
     """
-    mech = problem.mechanism
-    full = {**problem.fixed, **params}
-    by_role = {mech.link(ml.link).role: ml.member(mech, full) for ml in problem.members}
-    links: list[stf.Link] = []
-    for role, actuator in (("upper_arm", 1), ("forearm", 2)):
-        if role in by_role:
-            links.append(stf.LinkBeam(by_role[role], actuator))
-    couplers = [(lk.role, lk) for lk in mech.links if lk.role in ("coupler", "second_coupler")]
-    rigid = [lk.id for lk in mech.links if lk.role not in by_role]
-    crank = next((lk for lk in mech.links if lk.role == "crank"), None)
-    for role, lk in couplers:
-        if role not in by_role or "crank" not in by_role or "forearm" not in by_role:
-            continue
-        lever = full[crank.length] if role == "coupler" else full["l6p"]
-        links.append(
-            stf.CouplerPath(
-                by_role["crank"], by_role[role], by_role["forearm"], float(lever), 2, 1,
-                name=f"{role.replace('_', ' ')} {lk.id} path",
-            )
-        )  # fmt: skip
+    links, rigid = member_springs(problem.mechanism, problem.members, {**problem.fixed, **params})
     note = (
         f"links {', '.join(rigid)} rigid (given lumped, no section)"
         if rigid

@@ -96,6 +96,7 @@ __all__ = [
     "cantilever_uniform_load",
     "first_natural_frequency",
     "frequency_margins",
+    "link_compliances",
     "member_tip_deflection",
     "natural_frequencies",
     "static_deflection",
@@ -374,11 +375,23 @@ class CouplerPath:
                 raise ModelError(f"{f}.{k}: expected an index >= 0, got {v!r}")
         if self.actuator == self.parallel_to:
             raise ModelError(f"{f}.parallel_to: must differ from the actuator {self.actuator}")
-        if not (math.isfinite(self.lever) and self.lever > 0):
+        if not B.is_casadi(self.lever) and not (math.isfinite(self.lever) and self.lever > 0):
             raise ModelError(f"{f}.lever: must be > 0 m, got {self.lever!r}")
 
-    def compliance(self, gamma: Any) -> np.ndarray:
-        """``c(gamma)`` [rad/(N m)] at transmission angles ``gamma`` [rad] (class docstring)."""
+    def compliance(self, gamma: Any) -> Any:
+        """``c(gamma)`` [rad/(N m)] at transmission angles ``gamma`` [rad] (class docstring).
+
+        NumPy for numeric members (``inf`` where ``sin(gamma) = 0``); over the scalar
+        backend when a section, the lever or ``gamma`` is a CasADi expression (the
+        optimiser's constraint, exact derivatives in the section sizes).
+        """
+        ei_c = self.crank.bending_stiffness(self.axis)
+        ei_f = self.follower.bending_stiffness(self.axis)
+        k_ax = self.coupler.axial_stiffness
+        if any(B.is_casadi(v) for v in (gamma, self.lever, ei_c, ei_f, k_ax)):
+            r = self.lever
+            s = B.mul(r, B.sin(gamma))
+            return r / (3.0 * ei_c) + r / (3.0 * ei_f) + 1.0 / (k_ax * s * s)
         r = float(self.lever)
         bend = r / (3.0 * float(self.crank.bending_stiffness(self.axis))) + r / (
             3.0 * float(self.follower.bending_stiffness(self.axis))
@@ -428,9 +441,61 @@ def _link_terms(
             out.append((label, a, c))
             continue
         paths = groups[a]
-        stiff = sum(1.0 / p.compliance(phi[:, a] - phi[:, p.parallel_to]) for p in paths)
-        out.append((" || ".join(p.name for p in paths), a, 1.0 / stiff))
+        phis = [phi[:, j] for j in range(n)]
+        out.append((" || ".join(p.name for p in paths), a, _paths_compliance(paths, phis)))
     return out
+
+
+def _paths_compliance(paths: Sequence[CouplerPath], phi: Sequence[Any]) -> Any:
+    """Compliance of one actuator's coupler paths in parallel: ``1 / sum_p (1 / c_p)``."""
+    stiff: Any = 0.0
+    for p in paths:
+        stiff = stiff + 1.0 / p.compliance(B.sub(phi[p.actuator], phi[p.parallel_to]))
+    return 1.0 / stiff
+
+
+def link_compliances(links: Sequence[Link], phi: Sequence[Any]) -> list[Any]:
+    r"""Total link compliance per actuator [rad/(N m)], over the scalar backend.
+
+    The same sum as :func:`static_deflection` and :func:`natural_frequencies` use
+    (module docstring): on actuator j, every :class:`LinkBeam` of j in series, plus the
+    group of j's :class:`CouplerPath`\ s in parallel. Written over the scalar backend,
+    so members with CasADi section sizes give a symbolic compliance (an optimiser's
+    constraint with exact derivatives).
+
+    Parameters
+    ----------
+    links : sequence of LinkBeam or CouplerPath
+    phi : sequence of n scalars [rad]
+        Actuator angles (float, NumPy (N,) or CasADi), one per actuator; only the
+        coupler paths read them (their transmission angles).
+
+    Returns
+    -------
+    list of n scalars
+        0 on an actuator without links.
+    """
+    n = len(phi)
+    c: list[Any] = [0.0] * n
+    groups: dict[int, list[CouplerPath]] = {}
+    for lb in links:
+        if not isinstance(lb, (LinkBeam, CouplerPath)):
+            raise ModelError(
+                f"links: expected LinkBeam or CouplerPath entries, got {type(lb).__name__}"
+            )
+        name = lb.member.name if isinstance(lb, LinkBeam) else lb.name
+        for k in ("actuator", "parallel_to") if isinstance(lb, CouplerPath) else ("actuator",):
+            if getattr(lb, k) >= n:
+                raise ModelError(
+                    f"links.{name}.{k}: must be < {n} (the arm's actuators), got {getattr(lb, k)}"
+                )
+        if isinstance(lb, LinkBeam):
+            c[lb.actuator] = B.add(c[lb.actuator], lb.compliance)
+        else:
+            groups.setdefault(lb.actuator, []).append(lb)
+    for a, paths in groups.items():
+        c[a] = B.add(c[a], _paths_compliance(paths, phi))
+    return c
 
 
 def _link_compliance(n: int, terms: list[tuple[str, int, np.ndarray]], N: int) -> np.ndarray:
