@@ -401,7 +401,12 @@ def pareto_section(doc: Doc, out: OutputFolder) -> None:
         sec.note("The study computed no Pareto fronts (summary.json pareto is empty).")
         return
     for p in fronts:
-        m, x, y, table = str(p["mechanism"]), str(p["x"]), str(p["y"]), str(p["table"])
+        m, x, y = str(p["mechanism"]), str(p["x"]), str(p["y"])
+        if p.get("table") is None:  # the runner could not compute it: say why
+            sec.h3(f"{m}: {y} against {x}")
+            sec.note(f"Not computed: {p.get('error') or 'no points'}.")
+            continue
+        table = str(p["table"])
         df = out.table(table, (x, y))
         xi, yi = out.metadata.objective(x), out.metadata.objective(y)
         entry = out.summary["mechanisms"].get(m) or {}

@@ -57,7 +57,7 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
                 ("whole arm: min isotropy", "-"),
                 ("tip deflection", "mm"),
                 ("first natural frequency", "Hz"),
-                ("constraint's frequency (joints 2-3, links rigid)", "Hz"),
+                ("constraint's frequency (joints 2-3)", "Hz"),
             ],
             rows,
             "The optimum of each mechanism in the source's view (the drive links alone, "
@@ -69,9 +69,11 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
             "three-slope curves (tangent stiffness at the static torque), links given as members "
             "as Euler-Bernoulli beams and coupler paths (levers' bending, coupler stretch), "
             "links given lumped rigid; all six joints. The constraint's frequency is the "
-            "optimiser's model (mechanisms.<name>.constraints.natural_frequency): joints 2-3 "
-            "alone, drives at their softest slope K1, links rigid; the two differ by what the "
-            "constraint leaves out.",
+            "optimiser's model (mechanisms.<name>.constraints.natural_frequency): the same "
+            "drives-in-series-with-links compliances, but joints 2-3 alone (base and wrist "
+            "locked) and the drives at their softest slope K1; the two differ by the base and "
+            "wrist modes and the stiffer tangent slopes at the static torque. A design that "
+            "failed (success false) is shown at the solver's last point.",
         )
     )
     _breakdown(doc, sec, out)

@@ -8,7 +8,16 @@
 # the thesis arm's wrist bodies and tool, a payload of 0-1 kg at the tool, the rotors of
 # the source's motors reflected through the CSF-25-100 gears. Minimised: the motor-side
 # inertia of the whole arm and the moving mass; bounded: the whole arm's worst decoupling
-# and the first natural frequency of joints 2-3 (drives at their softest slope K1).
+# and the first natural frequency of joints 2-3: the drives at their softest slope K1 in
+# series with the tubes' bending and the coupler paths (the summary's stiffness model,
+# design.objectives.NaturalFrequencyLimit; base and wrist locked). With these drives and
+# tube sizes (up to 80 x 6 mm upper arm and forearm, 60 x 5 mm crank and couplers) the
+# 25 Hz is not reached: the run reports each drive as infeasible with the frequency
+# reached and the bounds active. The bounds are kept: in a trial with 120 x 10 mm and
+# 80 x 6 mm tubes only the two-link reached 25 Hz (with ~100 mm tubes of the 1.5 mm
+# minimum wall, thinner-walled than arm tubes are made), the five- and six-bar still not
+# (their crank and coupler paths and the K1 drives limit them); widening further would be
+# tuning the bounds to hit the number.
 # Geometry (lengths) is the source's. The forearm carries the joint-4 motor and gear
 # (catalogue masses, hsarm catalog), the upper arm the elbow bearings (an estimate).
 name: whole_arm
