@@ -1,6 +1,11 @@
 """studies/whole_arm.yaml, shrunk (five-bar only, 5 x 5 workspace, 2 starts, a 3-point
 front): it runs, its designs meet the whole-arm bounds, it reports what whole-arm
-decoupling costs, the tip deflection by source and the front with its reference designs."""
+decoupling costs, the tip deflection by source and the front with its reference designs.
+
+The bundled study's 25 Hz on joints 2-3 (drives at K1 in series with the tubes) cannot be
+met within its tube bounds (:func:`test_bundled_frequency_bound_is_reported_infeasible`);
+the run that exercises the rest of the study asks 15 Hz instead, a bound the tubes can
+meet, so that its designs succeed and the findings and the front are computed."""
 
 import json
 import re
@@ -21,6 +26,8 @@ def small_whole_arm(tmp_path_factory):
     start, end = text.index("  six_bar:\n"), text.index("\nworkspace:")
     text = text[:start] + text[end:]
     text = text.replace("n: 13}", "n: 5}").replace("n_starts: 8", "n_starts: 2")
+    assert "natural_frequency_min_hz: 25.0" in text
+    text = text.replace("natural_frequency_min_hz: 25.0", "natural_frequency_min_hz: 15.0")
     text = re.sub(r"n_points: \d+", "n_points: 3", text)
     d = tmp_path_factory.mktemp("whole_arm")
     (d / "whole_arm.yaml").write_text(text)
@@ -33,7 +40,11 @@ def test_whole_arm_study_meets_its_bounds_and_reports_the_cost(small_whole_arm):
     five = s["mechanisms"]["five_bar"]
     assert five["success"], five["reason"]
     assert five["objectives"]["whole_arm_decoupling_max"] <= 0.1 + 1e-6
-    assert five["constraints"]["natural_frequency"]["value"] >= 25.0 - 1e-6
+    assert five["constraints"]["natural_frequency"]["value"] >= 15.0 - 1e-6
+    # the summary's all-joint figure has the base and wrist modes too: not above the bound's
+    assert five["stiffness"]["first_natural_frequency_hz"] <= five["constraints"][
+        "natural_frequency"
+    ]["value"] * (1 + 1e-9)
     assert five["whole_arm"]["decoupling_max"][-1] == pytest.approx(
         five["objectives"]["whole_arm_decoupling_max"], rel=1e-9
     )
@@ -75,3 +86,17 @@ def test_stiffness_breakdown_table_adds_up(small_whole_arm, tmp_path_factory):
     kinds = set(parts["kind"])
     assert {"drive torsion", "link bending", "coupler path"} <= kinds
     assert set(parts[parts["kind"] == "link bending"]["source"]) == {"link_2", "link_5"}
+
+
+def test_bundled_frequency_bound_is_reported_infeasible(tmp_path):
+    """25 Hz of joints 2-3 with the tubes compliant: the five-bar fails, and says why."""
+    from design.solvers import solve_ipopt
+    from hsarm.resolve import prepare_study
+
+    text = (ROOT / "studies" / "whole_arm.yaml").read_text().replace("n: 13}", "n: 5}")
+    (tmp_path / "whole_arm.yaml").write_text(text)
+    pb = prepare_study(tmp_path / "whole_arm.yaml").problems["five_bar"]
+    r = solve_ipopt(pb, n_starts=2, seed=1)
+    assert not r.success
+    assert r.reason.startswith("natural_frequency infeasible"), r.reason
+    assert "upper bound active" in r.reason
