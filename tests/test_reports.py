@@ -694,3 +694,20 @@ def test_the_pdf_copy_leaves_out_only_the_rows_print_hides():
         '<tr class="screen-only"><td>c</td></tr></table>'
     )
     assert print_html(text) == '<table><tr class="pass"><td>b</td></tr></table>'
+
+
+def test_a_front_the_run_could_not_compute_is_said(full, copy_of):
+    """A Pareto entry without a table (its optimum failed) is reported with its error."""
+    folder = copy_of(full)
+    s = _summary(folder)
+    s["pareto"] = [
+        {
+            **s["pareto"][0],
+            "table": None,
+            "points": 0,
+            "error": "x_to: optimum: five_bar has no optimum",
+        }
+    ]
+    (folder / "summary.json").write_text(json.dumps(s))
+    text, _ = render_html(load_output(folder))
+    assert "Not computed: x_to: optimum: five_bar has no optimum." in text
