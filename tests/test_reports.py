@@ -818,3 +818,20 @@ def test_fonttools_drops_the_dropped_tables_first_with_the_same_subset():
     before, after = subset_tables(original), subset_tables(faster)
     assert "GPOS" not in after and "GSUB" not in after
     assert before == after
+
+
+def test_a_front_the_run_could_not_compute_is_said(full, copy_of):
+    """A Pareto entry without a table (its optimum failed) is reported with its error."""
+    folder = copy_of(full)
+    s = _summary(folder)
+    s["pareto"] = [
+        {
+            **s["pareto"][0],
+            "table": None,
+            "points": 0,
+            "error": "x_to: optimum: five_bar has no optimum",
+        }
+    ]
+    (folder / "summary.json").write_text(json.dumps(s))
+    text, _ = render_html(load_output(folder))
+    assert "Not computed: x_to: optimum: five_bar has no optimum." in text
