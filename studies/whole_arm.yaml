@@ -6,18 +6,19 @@
 # counterweight behind the elbow allowed (and the five- and six-bar's forearm too: a tube
 # coupler alone cannot balance the wrist and payload). Designed on the whole arm (design.whole_arm):
 # the thesis arm's wrist bodies and tool, a payload of 0-1 kg at the tool, the rotors of
-# the source's motors reflected through the CSF-25-100 gears. Minimised: the motor-side
+# the source's motors reflected through the joints' gears. Minimised: the motor-side
 # inertia of the whole arm and the moving mass; bounded: the whole arm's worst decoupling
 # and the first natural frequency of joints 2-3: the drives at their softest slope K1 in
 # series with the tubes' bending and the coupler paths (the summary's stiffness model,
-# design.objectives.NaturalFrequencyLimit; base and wrist locked). With these drives and
-# tube sizes (up to 80 x 6 mm upper arm and forearm, 60 x 5 mm crank and couplers) the
-# 25 Hz is not reached: the run reports each drive as infeasible with the frequency
-# reached and the bounds active. The bounds are kept: in a trial with 120 x 10 mm and
-# 80 x 6 mm tubes only the two-link reached 25 Hz (with ~100 mm tubes of the 1.5 mm
-# minimum wall, thinner-walled than arm tubes are made), the five- and six-bar still not
-# (their crank and coupler paths and the K1 drives limit them); widening further would be
-# tuning the bounds to hit the number.
+# design.objectives.NaturalFrequencyLimit; base and wrist locked).
+# Drives of joints 1-3: CSG-32-100, not the source's CSF-25-100. With the CSF-25 (K1
+# 31,000 N m/rad) no tube within the bounds below (up to 80 x 6 mm upper arm and forearm,
+# 60 x 5 mm crank and couplers) reaches 25 Hz for any of the three drives: the solver
+# stops at about 16 Hz with every tube at its upper bound (run it with hd_csf_25_100 to see
+# the reasons). The requirement is the study's, the bounds are arm-tube sizes, so the
+# drive is what changes: the CSG-32 (K1 67,000 N m/rad) is the next size a designer
+# would take. The summary's first natural frequency is that of all six joints (base and
+# wrist modes included, which the joints 2-3 bound does not cover): the report gives both.
 # Geometry (lengths) is the source's. The forearm carries the joint-4 motor and gear
 # (catalogue masses, hsarm catalog), the upper arm the elbow bearings (an estimate).
 name: whole_arm
@@ -172,7 +173,7 @@ selection: {rule: source}
 hardware:
   servo_period_ms: 1.0
   joints:
-    - &big {motor: kollmorgen_goldline_b_102_a_21, harmonic_drive: hd_csf_25_100, sensor: thesis_resolver, amplifier: kollmorgen_servostar_sr03000}
+    - &big {motor: kollmorgen_goldline_b_102_a_21, harmonic_drive: hd_csg_32_100, sensor: thesis_resolver, amplifier: kollmorgen_servostar_sr03000}
     - *big
     - *big
     - {motor: electrocraft_s_240, harmonic_drive: hd_csf_14_100, sensor: renco_encoder_1000_lines, amplifier: copley_4122p}

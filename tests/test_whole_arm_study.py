@@ -2,10 +2,9 @@
 front): it runs, its designs meet the whole-arm bounds, it reports what whole-arm
 decoupling costs, the tip deflection by source and the front with its reference designs.
 
-The bundled study's 25 Hz on joints 2-3 (drives at K1 in series with the tubes) cannot be
-met within its tube bounds (:func:`test_bundled_frequency_bound_is_reported_infeasible`);
-the run that exercises the rest of the study asks 15 Hz instead, a bound the tubes can
-meet, so that its designs succeed and the findings and the front are computed."""
+The bundled study's 25 Hz on joints 2-3 (drives at K1 in series with the tubes) is met with
+its CSG-32-100 drives; with the source's CSF-25-100 it cannot be met within the tube bounds
+(:func:`test_the_source_drives_cannot_reach_the_frequency_bound`)."""
 
 import json
 import re
@@ -27,7 +26,6 @@ def small_whole_arm(tmp_path_factory):
     text = text[:start] + text[end:]
     text = text.replace("n: 13}", "n: 5}").replace("n_starts: 8", "n_starts: 2")
     assert "natural_frequency_min_hz: 25.0" in text
-    text = text.replace("natural_frequency_min_hz: 25.0", "natural_frequency_min_hz: 15.0")
     text = re.sub(r"n_points: \d+", "n_points: 3", text)
     d = tmp_path_factory.mktemp("whole_arm")
     (d / "whole_arm.yaml").write_text(text)
@@ -88,12 +86,15 @@ def test_stiffness_breakdown_table_adds_up(small_whole_arm, tmp_path_factory):
     assert set(parts[parts["kind"] == "link bending"]["source"]) == {"link_2", "link_5"}
 
 
-def test_bundled_frequency_bound_is_reported_infeasible(tmp_path):
-    """25 Hz of joints 2-3 with the tubes compliant: the five-bar fails, and says why."""
+def test_the_source_drives_cannot_reach_the_frequency_bound(tmp_path):
+    """25 Hz of joints 2-3 with the tubes compliant and the source's CSF-25-100 drives: the
+    five-bar fails, and says why."""
     from design.solvers import solve_ipopt
     from hsarm.resolve import prepare_study
 
     text = (ROOT / "studies" / "whole_arm.yaml").read_text().replace("n: 13}", "n: 5}")
+    assert "harmonic_drive: hd_csg_32_100" in text
+    text = text.replace("harmonic_drive: hd_csg_32_100", "harmonic_drive: hd_csf_25_100")
     (tmp_path / "whole_arm.yaml").write_text(text)
     pb = prepare_study(tmp_path / "whole_arm.yaml").problems["five_bar"]
     r = solve_ipopt(pb, n_starts=2, seed=1)
