@@ -83,6 +83,8 @@ class StudySetup:
     mechanisms : dict of str to Mechanism
         The enabled mechanisms.
     problems : dict of str to DesignProblem
+    codesign : tuple of hsarm.codesign.JointCandidates
+        The candidate parts of each co-designed joint (``codesign``; empty without it).
     """
 
     spec: StudySpec
@@ -93,6 +95,7 @@ class StudySetup:
     arm: hc.Arm
     mechanisms: dict[str, Mechanism]
     problems: dict[str, DesignProblem]
+    codesign: tuple[Any, ...] = ()
 
 
 class _Problems:
@@ -379,6 +382,23 @@ def _check_cycle(spec: StudySpec, base: hc.Arm, problems: _Problems) -> None:
         problems.add(("motion", "cycle", "start_m"), _strip_field(str(exc)))
 
 
+def _codesign_candidates(
+    spec: StudySpec, hardware: Sequence[JointHardware], problems: _Problems
+) -> tuple[Any, ...]:
+    """The co-design's candidate parts per joint (:func:`hsarm.codesign.resolve_candidates`);
+    its mechanism must be enabled."""
+    cd = spec.codesign
+    if cd is None or not cd.enabled:
+        return ()
+    from .codesign import resolve_candidates
+
+    if cd.mechanism is not None and not spec.mechanisms[cd.mechanism].enabled:
+        problems.add(("codesign", "mechanism"), f"mechanism {cd.mechanism!r} is disabled")
+    if len(hardware) != len(spec.hardware.joints):
+        return ()  # a joint's parts are already reported
+    return resolve_candidates(spec, hardware, load_catalog(), problems.add)
+
+
 def uses_whole_arm(spec: StudySpec) -> bool:
     """Whether a study's problems need the whole-arm model (its objectives or constraint)."""
     names = [o.name for o in spec.objectives] + list(spec.constraints.epsilon)
@@ -457,6 +477,7 @@ def prepare_study(path: str | Path) -> StudySetup:
                     )
     if base is not None:
         _check_cycle(spec, base, problems)
+    candidates = _codesign_candidates(spec, hardware, problems)
     problems.raise_if_any()
     assert base is not None
     arm = apply_hardware(base, hardware)
@@ -467,4 +488,4 @@ def prepare_study(path: str | Path) -> StudySetup:
         except HsarmError as exc:
             problems.add(("mechanisms", name), str(exc))
     problems.raise_if_any()
-    return StudySetup(spec, path, base, hardware, alternatives, arm, mechanisms, built)
+    return StudySetup(spec, path, base, hardware, alternatives, arm, mechanisms, built, candidates)

@@ -9,7 +9,12 @@ Phases, each recorded in ``cases.sqlite`` as it completes:
    and the five-bar are in the study;
 4. **pareto** - the study's epsilon-constraint fronts;
 5. **select** - rank the mechanisms by the study's rule; hand the winner to the core
-   (:func:`design.handoff.design_to_arm`) and export it (URDF, MJCF);
+   (:func:`design.handoff.design_to_arm`);
+5b. **codesign** - with a ``codesign`` section, the drive train of the chosen joints
+   (gear ratios, catalogue parts) optimised with the mechanism for the standard cycle
+   (:mod:`hsarm.codesign`, :func:`design.codesign.codesign` through the executor, every
+   candidate a recorded case); the co-designed arm with its hardware replaces the
+   selected one: it is the arm exported (URDF, MJCF), validated and timed below;
 6. **validate** - the closed-loop validation of the chosen arm with its motors and
    harmonic drives (:mod:`hsarm_core.validate`), Monte Carlo runs through the executor;
    with ``validation.timing: time_optimal`` the moves timed under the hardware's envelope;
@@ -577,20 +582,27 @@ def _given_moves(run: _Run, arm: hc.Arm) -> tuple[Any, ...]:
 
 
 def _validate(
-    run: _Run, chosen: hc.Arm, hardware: tuple[Any, ...], label: str | None = None
+    run: _Run,
+    chosen: hc.Arm,
+    hardware: tuple[Any, ...],
+    label: str | None = None,
+    *,
+    hw_key: Any = None,
+    extra_moves: tuple[Any, ...] = (),
 ) -> dict[str, Any] | None:
-    """Validate the chosen arm with one hardware set (``label``: an alternative's name)."""
+    """Validate the chosen arm with one hardware set (``label``: an alternative's name;
+    ``hw_key``: the co-designed parts, ``extra_moves``: the co-designed arm's cycle)."""
     vspec = run.spec.validation
     if vspec is None or not vspec.enabled:
         return None
     from hsarm_core.validate import DutyCycle, validate_design
 
-    moves = _moves(run, chosen, hardware)
+    moves = _moves(run, chosen, hardware) + tuple(extra_moves)
     config, gains = _simulation_settings(run)
     hw_spec = run.spec.hardware if label is None else run.spec.hardware_alternatives[label]
     key = (
         hc.urdf_string(chosen),
-        hw_spec.model_dump(),
+        hw_spec.model_dump() if hw_key is None else (hw_spec.model_dump(), hw_key),
         _catalog_digest(),
         vspec.model_dump(),
         run.spec.hardware.servo_period_ms,
@@ -736,9 +748,12 @@ def _alternatives(run: _Run, chosen: hc.Arm) -> dict[str, Any]:
     return out
 
 
-def _motion(run: _Run, chosen: hc.Arm) -> dict[str, Any] | None:
+def _motion(
+    run: _Run, chosen: hc.Arm, hardware: tuple[Any, ...], hw_key: Any = None
+) -> dict[str, Any] | None:
     """The standard cycle of the chosen design (``motion.cycle``): time-optimal and
-    thermally sustainable cycle times with the study's hardware and its alternatives."""
+    thermally sustainable cycle times with its hardware (the study's, or the co-designed
+    parts named by ``hw_key``) and the study's alternatives."""
     motion = run.spec.motion
     if motion is None or motion.cycle is None:
         return None
@@ -746,7 +761,9 @@ def _motion(run: _Run, chosen: hc.Arm) -> dict[str, Any] | None:
 
     key = (
         hc.urdf_string(chosen),
-        run.spec.hardware.model_dump(),
+        run.spec.hardware.model_dump()
+        if hw_key is None
+        else (run.spec.hardware.model_dump(), hw_key),
         {k: v.model_dump() for k, v in run.spec.hardware_alternatives.items()},
         _catalog_digest(),
         motion.model_dump(),
@@ -755,7 +772,7 @@ def _motion(run: _Run, chosen: hc.Arm) -> dict[str, Any] | None:
         block, trace = run.cached(
             "motion:cycle",
             key,
-            lambda: cycle_summary(chosen, run.setup.hardware, motion, run.setup.alternatives),
+            lambda: cycle_summary(chosen, hardware, motion, run.setup.alternatives),
             label="standard_cycle",
         )
         advance(1)
@@ -767,6 +784,115 @@ def _motion(run: _Run, chosen: hc.Arm) -> dict[str, Any] | None:
             "envelope with its payload, sampled every 1 ms",
         )
     return block
+
+
+def _codesign(
+    run: _Run, selected: str
+) -> tuple[dict[str, Any], hc.Arm, tuple[Any, ...], tuple[Any, ...]]:
+    """The ``codesign`` phase (:mod:`hsarm.codesign`): the engine through the executor,
+    its tables, and the co-designed arm with its hardware (the arm validated and
+    exported) and, with ``codesign.validate_cycle``, its cycle as a validation move."""
+    from hsarm_core.hardware import apply_hardware, load_catalog
+
+    from .codesign import codesign_hardware, codesign_summary, codesign_tables, run_codesign
+
+    spec, setup = run.spec, run.setup
+    cd = spec.codesign
+    assert cd is not None and spec.motion is not None
+    name = cd.mechanism or selected
+    problem = setup.problems[name]
+    catalog = load_catalog()
+    total = 1
+    for c in setup.codesign:
+        total *= c.n_combinations
+    key = (
+        problem.fingerprint(),
+        hc.urdf_string(setup.arm),
+        spec.hardware.model_dump(),
+        _catalog_digest(),
+        cd.model_dump(),
+        spec.motion.model_dump(),
+        [c.as_dict() for c in setup.codesign],
+    )
+    with run.progress.task(f"codesign {name}", total) as advance:
+        result, designs = run.cached(
+            "codesign:result",
+            key,
+            lambda: run_codesign(
+                spec, problem, setup.arm, catalog, setup.codesign, setup.hardware,
+                run.mapper("codesign:candidate", advance),
+            ),
+            label=name,
+        )  # fmt: skip
+    block = codesign_summary(result, cd, name, setup.codesign, designs)
+    hardware = codesign_hardware(result.codesign.options, cd.joints, setup.hardware, catalog)
+    params = dict(result.codesign.parameters)
+    if set(problem.variable_names) <= set(params):
+        params = problem.parameters({k: params[k] for k in problem.variable_names})
+    arm = design_to_arm(setup.arm, setup.mechanisms[name], problem.mechanism_parameters(params))
+    chosen = apply_hardware(arm, hardware)
+    notes = {
+        "codesign_designs.csv": "the sequential and the co-designed drive trains: parts, gear "
+        "ratio and the cycle's peak speed per co-designed joint, cycle times, moving mass",
+        "codesign_checks.csv": "the engine's checks of the sequential and the co-designed "
+        "design over the cycle (summary.json codesign.<design>.checks)",
+        "codesign_candidates.csv": "every candidate design the engine evaluated through the "
+        "executor: cycle and sustained cycle time, moving mass, parts and ratios",
+    }
+    tables = {}
+    for tname, frame in codesign_tables(block, designs, cd.joints).items():
+        tables[tname.removeprefix("codesign_").removesuffix(".csv")] = run.write_table(
+            tname, frame, notes[tname]
+        )
+    block["tables"] = tables
+    block["exported"] = {"arm.urdf": "the co-designed arm", "arm.mjcf": "the co-designed arm"}
+    moves: tuple[Any, ...] = ()
+    if cd.validate_cycle and spec.validation is not None and spec.validation.enabled:
+        moves = (_cycle_move(run, chosen, hardware),)
+    return block, chosen, hardware, moves
+
+
+def _cycle_move(run: _Run, arm: hc.Arm, hardware: tuple[Any, ...]) -> Any:
+    """The standard cycle timed time-optimally on the co-designed arm: a validation move."""
+    from hsarm_core.motion import standard_cycle
+    from hsarm_core.validate import Move
+
+    from .codesign import cycle_input
+
+    motion = run.spec.motion
+    assert motion is not None
+    c = cycle_input(run.spec)
+    n_grid = run.spec.codesign.n_grid or motion.n_grid
+    timing = standard_cycle(
+        arm, c["start_m"], c["direction"], hardware=hardware, payload_kg=c["payload_kg"],
+        corner_radius=c["corner_radius_m"], dwell=c["dwell_s"], n_grid=n_grid,
+        **_joint_limits(run, arm),
+    )  # fmt: skip
+    note = (
+        f"the standard cycle on the co-designed arm, time-optimal with {c['payload_kg']:g} kg, "
+        f"{timing.cycle_time:.3f} s"
+    )
+    return Move("codesign_cycle", timing.trajectory, note)
+
+
+def _closed_loop_verdict(
+    validation: dict[str, Any] | None, moves: tuple[Any, ...]
+) -> dict[str, Any]:
+    """Whether every closed-loop check of the co-designed arm passed (summary.json
+    ``validation``), and which did not."""
+    if validation is None:
+        return {"validated": False, "passed": None, "failed_checks": [], "moves": []}
+    failed = [
+        f"{c['name']}" + (f" (joint {c['joint']})" if c.get("joint") else "")
+        for c in validation.get("checks", [])
+        if not c.get("passed")
+    ]
+    return {
+        "validated": True,
+        "passed": bool(validation.get("passed")),
+        "failed_checks": failed,
+        "moves": [m.name for m in moves],
+    }
 
 
 # --- the run --------------------------------------------------------------------------
@@ -869,7 +995,7 @@ def _claim_recorder(recorder: Recorder, out: Path, resume: bool, spec: Any, stud
 
 
 def _select_and_export(run: _Run, results: dict[str, DesignResult]) -> tuple[Any, hc.Arm]:
-    """Rank the mechanisms, hand the winner to the core and write its URDF / MJCF."""
+    """Rank the mechanisms and hand the winner to the core (exported by :func:`_export`)."""
     rule = run.spec.selection.rule
     selection = select_mechanism(
         results, rule=rule if rule == "source" else dict(run.spec.selection.weights)
@@ -877,12 +1003,16 @@ def _select_and_export(run: _Run, results: dict[str, DesignResult]) -> tuple[Any
     name = selection.selected
     params = run.setup.problems[name].mechanism_parameters(results[name].parameters)
     chosen = design_to_arm(run.setup.arm, run.setup.mechanisms[name], params)
+    return selection, chosen
+
+
+def _export(run: _Run, chosen: hc.Arm) -> None:
+    """Write the URDF / MJCF of the arm the run validates."""
     hc.export_urdf(chosen, run.out / "arm.urdf")
     try:
         hc.export_mjcf(chosen, run.out / "arm.mjcf")
     except hc.ModelError as exc:  # a drive MJCF cannot represent: said in summary.json
         run.export_notes["arm.mjcf"] = f"not written: {exc}"
-    return selection, chosen
 
 
 def _study_block(run: _Run, study: Path) -> dict[str, Any]:
@@ -909,11 +1039,20 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
         pareto = _pareto(run, results)
     with run.phase("select"):
         selection, chosen = _select_and_export(run, results)
+    hardware, hw_key, extra_moves = run.setup.hardware, None, ()
+    codesign = None
+    if run.setup.codesign:
+        with run.phase("codesign"):
+            codesign, chosen, hardware, extra_moves = _codesign(run, selection.selected)
+            hw_key = codesign["codesign"]["parts"]
+    _export(run, chosen)
     with run.phase("validate"):
-        validation = _validate(run, chosen, run.setup.hardware)
+        validation = _validate(run, chosen, hardware, hw_key=hw_key, extra_moves=extra_moves)
         alternatives = _alternatives(run, chosen)
     with run.phase("motion"):
-        motion = _motion(run, chosen)
+        motion = _motion(run, chosen, hardware, hw_key)
+    if codesign is not None:
+        codesign["closed_loop"] = _closed_loop_verdict(validation, extra_moves)
     with run.phase("tables"):
         _workspace_tables(run, results)
         run.write_table(
@@ -941,7 +1080,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
         },
         "findings": {k: to_jsonable(v.to_dict()) for k, v in findings.items()},
         "pareto": pareto,
-        "hardware": to_jsonable(_hardware_rows(run.setup.hardware)),
+        "hardware": to_jsonable(_hardware_rows(hardware)),
         "validation": validation,
         "hardware_alternatives": alternatives,
         "tables": dict(sorted(run.table_notes.items())),
@@ -953,9 +1092,15 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
         from .motion import MOTION_METADATA
 
         summary["motion"] = motion
+    if codesign is not None:
+        summary["codesign"] = to_jsonable(codesign)
     summary["metadata"] = {**_metadata(summary, problems, findings), **MEASURES_METADATA}
     if motion is not None:
         summary["metadata"]["motion"] = MOTION_METADATA
+    if codesign is not None:
+        from .codesign import CODESIGN_METADATA
+
+        summary["metadata"]["codesign"] = CODESIGN_METADATA
     return _results_only(summary)
 
 

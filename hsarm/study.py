@@ -2,8 +2,8 @@
 
 A study names the arm, the mechanisms to compare with their decision variables and
 bounds, the objectives, constraints and workspace sample, the hardware of every
-joint, the validation moves, the standard cycle (``motion``), the executor and the
-report options. Units: the file may use degrees, millimetres and rpm where the key
+joint, the validation moves, the standard cycle (``motion``), the drive-train
+co-design (``codesign``), the executor and the report options. Units: the file may use degrees, millimetres and rpm where the key
 says so (``theta2_deg``, ``unit: mm``, any unit pint knows); the ``si()`` helpers
 convert to SI through
 :mod:`hsarm_core.units`, nowhere else.
@@ -41,6 +41,8 @@ from .yaml_lines import YamlError, line_of, load_yaml_with_lines
 
 __all__ = [
     "BoundSpec",
+    "CandidatePartsSpec",
+    "CodesignSpec",
     "CycleSpec",
     "HardwareSpec",
     "MechanismSpec",
@@ -515,6 +517,97 @@ class MotionSpec(_Model):
     n_grid: Annotated[int, Field(ge=10, le=2000)] = 100
 
 
+PartChoice = Literal["all"] | list[str]
+
+
+class CandidatePartsSpec(_Model):
+    """The catalogue parts the co-design may choose for one joint.
+
+    ``all``: every part of the kind the catalogue lists for the joint's class (base =
+    joints 1-3, forearm = 4, wrist = 5-6; ``Catalog.names(kind, joint_class)``), the
+    harmonic drives only at the study's ``ratios``; ``suited``: every amplifier made for
+    the motor's kind; ``study``: the joint's part of the study's ``hardware``.
+    """
+
+    motors: PartChoice = "all"
+    harmonic_drives: PartChoice = "all"
+    amplifiers: Literal["suited", "study"] | list[str] = "suited"
+    sensors: Literal["study"] | list[str] = "study"
+
+    @field_validator("motors", "harmonic_drives", "amplifiers", "sensors")
+    @classmethod
+    def _nonempty(cls, v: Any) -> Any:
+        if isinstance(v, list):
+            if not v:
+                raise ValueError("needs at least one part name (or a filter such as 'all')")
+            dup = sorted({n for n in v if v.count(n) > 1})
+            if dup:
+                raise ValueError(f"part {dup[0]!r} listed twice")
+        return v
+
+
+class CodesignSpec(_Model):
+    """Drive-train co-design (:mod:`design.codesign`): the gear ratio and the catalogue
+    parts of the chosen joints optimised with the mechanism for the study's standard
+    cycle (``motion.cycle``), against the sequential practice."""
+
+    enabled: bool = True
+    mechanism: str | None = Field(
+        default=None, description="the mechanism co-designed; default the selected one"
+    )
+    joints: list[Annotated[int, Field(ge=1, le=6)]] = Field(
+        default=[1, 2, 3], min_length=1, description="1-based joints whose drive train is chosen"
+    )
+    ratios: list[Annotated[float, Field(gt=1, le=1000)]] = Field(
+        default=[50, 80, 100, 120, 160],
+        min_length=1,
+        description="the gear ratios the series is sold in (harmonic drives: 50-160)",
+    )
+    objective: Literal["sustained_cycle_time", "moving_mass", "weighted"] = "sustained_cycle_time"
+    weights: tuple[Annotated[float, Field(ge=0)], Annotated[float, Field(ge=0)]] = Field(
+        default=(1.0, 0.0),
+        description="weighted objective: (sustained cycle time per s, moving mass per kg)",
+    )
+    payload_kg: Annotated[float, Field(ge=0)] | None = Field(
+        default=None, description="at the tool [kg]; default the cycle's (motion.cycle.payload_kg)"
+    )
+    n_grid: Annotated[int, Field(ge=10, le=2000)] | None = Field(
+        default=None, description="time-optimal grid per leg; default motion.n_grid"
+    )
+    parts: CandidatePartsSpec | list[CandidatePartsSpec] = Field(
+        default_factory=CandidatePartsSpec,
+        description="candidate parts: one set for every joint, or one per entry of joints",
+    )
+    compare: Literal["sequential"] = Field(
+        default="sequential",
+        description="the baseline: mechanism by the study's objectives, then parts, then the cycle",
+    )
+    validate_cycle: bool = Field(
+        default=True,
+        description="validate the co-designed arm in closed loop on the cycle as well as "
+        "on the validation moves",
+    )
+
+    @model_validator(mode="after")
+    def _check(self) -> CodesignSpec:
+        if len(set(self.joints)) != len(self.joints):
+            raise ValueError(f"joints: a joint listed twice in {self.joints}")
+        if len(set(self.ratios)) != len(self.ratios):
+            raise ValueError(f"ratios: a ratio listed twice in {[f'{r:g}' for r in self.ratios]}")
+        if isinstance(self.parts, list) and len(self.parts) != len(self.joints):
+            raise ValueError(
+                f"parts: expected one entry per joint ({len(self.joints)}) or one mapping "
+                f"for all, got {len(self.parts)}"
+            )
+        if self.objective == "weighted" and sum(self.weights) <= 0:
+            raise ValueError("weights: the weighted objective needs a positive weight")
+        return self
+
+    def parts_of(self, i: int) -> CandidatePartsSpec:
+        """The candidate parts of the ``i``-th entry of :attr:`joints`."""
+        return self.parts[i] if isinstance(self.parts, list) else self.parts
+
+
 class ValidationSpec(_Model):
     enabled: bool = True
     timing: Literal["cubic", "time_optimal"] = Field(
@@ -578,6 +671,7 @@ class StudySpec(_Model):
     )
     validation: ValidationSpec | None = None
     motion: MotionSpec | None = None
+    codesign: CodesignSpec | None = None
     executor: str = "local"
     report: ReportSpec = Field(default_factory=ReportSpec)
 
@@ -609,6 +703,20 @@ class StudySpec(_Model):
                     raise ValueError(
                         f"validation.moves.{m.name}: expected {n} angles (one per joint), got {len(m.from_deg)}"
                     )
+        cd = self.codesign
+        if cd is not None and cd.enabled:
+            if self.motion is None or self.motion.cycle is None:
+                raise ValueError(
+                    "codesign: needs motion.cycle (the cycle the drive train is chosen for)"
+                )
+            if cd.mechanism is not None and cd.mechanism not in self.mechanisms:
+                raise ValueError(
+                    f"codesign.mechanism: {cd.mechanism!r} is not in mechanisms ({', '.join(self.mechanisms)})"
+                )
+            n = len(self.hardware.joints)
+            bad = [j for j in cd.joints if j > n]
+            if bad:
+                raise ValueError(f"codesign.joints: joint {bad[0]} beyond the study's {n} joints")
         return self
 
 

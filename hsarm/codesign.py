@@ -1,0 +1,528 @@
+"""The study's ``codesign`` section: the drive train chosen with the mechanism for the
+standard cycle (the application glue around :func:`design.codesign.codesign`).
+
+Three jobs, each one function:
+
+* :func:`resolve_candidates` (called by :func:`hsarm.resolve.prepare_study`): the
+  candidate parts of every co-designed joint from the catalogue names or filters of the
+  study (``all`` = the parts the catalogue lists for the joint's class,
+  ``Catalog.names(kind, joint_class)``; the harmonic drives only at the study's ratios),
+  every unknown or unfit name a one-line study error;
+* :func:`run_codesign` (the runner's ``codesign`` phase): the engine run through the
+  study's executor, every candidate a recorded case, and the designs it returns;
+* :func:`codesign_hardware`, :func:`codesign_summary`, :func:`codesign_tables`: the
+  co-designed joints' :class:`~hsarm_core.hardware.JointHardware` (catalogue parts at the
+  chosen ratios; the other joints keep the study's), summary.json's ``codesign`` block
+  (docs/output.md) and ``tables/codesign_*.csv``.
+
+The co-designed arm is the one the runner validates in closed loop and exports.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import pandas as pd
+
+import hsarm_core as hc
+from hsarm_core.errors import CatalogError, ModelError
+from hsarm_core.hardware import Catalog, JointHardware
+
+from .study import CodesignSpec, StudySpec
+
+__all__ = [
+    "CODESIGN_METADATA",
+    "COMMERCIAL_SPEEDS_DEG_S",
+    "SPEED_TARGET_DEG_S",
+    "JointCandidates",
+    "codesign_hardware",
+    "codesign_summary",
+    "codesign_tables",
+    "cycle_input",
+    "engine_settings",
+    "joint_class",
+    "resolve_candidates",
+    "run_codesign",
+    "study_catalog",
+]
+
+#: Joint speed the issue asks of joints 1-3 where the cycle asks for it [deg/s].
+SPEED_TARGET_DEG_S = 400.0
+#: Joints 1-3 of commercial small arms [deg/s] (issue 13's anchors; maker data sheets).
+COMMERCIAL_SPEEDS_DEG_S: dict[str, tuple[float, float, float]] = {
+    "fanuc_lr_mate_200id": (450.0, 380.0, 520.0),
+    "yaskawa_gp4": (465.0, 465.0, 525.0),
+}
+
+#: What the numbers of ``codesign`` are (summary.json's ``metadata.codesign``).
+CODESIGN_METADATA: dict[str, dict[str, str]] = {
+    "cycle_time_s": {"unit": "s", "label": "the cycle's time-optimal period (moves + dwells)"},
+    "sustained_cycle_time_s": {
+        "unit": "s",
+        "label": "the shortest period the motors sustain indefinitely (RMS torque, winding "
+        "temperature): the cycle + the least extra dwell",
+    },
+    "moving_mass_kg": {"unit": "kg", "label": "the mechanism's moving mass (links, drives)"},
+    "gear_ratios": {"unit": "-", "label": "the gear ratio of each co-designed joint"},
+    "peak_joint_speed_deg_s": {"unit": "deg/s", "label": "the cycle's peak speed per joint"},
+    "gain": {"unit": "-", "label": "co-designed / sequential sustained cycle time (< 1: shorter)"},
+}
+
+_JOINT_CLASSES = {1: "base", 2: "base", 3: "base", 4: "forearm", 5: "wrist", 6: "wrist"}
+
+
+def joint_class(joint: int) -> str:
+    """The catalogue's joint class of a 1-based joint: base = 1-3, forearm = 4, wrist = 5-6."""
+    return _JOINT_CLASSES.get(joint, "wrist")
+
+
+@dataclass(frozen=True)
+class JointCandidates:
+    """The parts the co-design may choose for one joint (catalogue names).
+
+    ``sensors`` empty: the joint keeps the study's sensor (``sensors: study``).
+    """
+
+    joint: int
+    joint_class: str
+    motors: tuple[str, ...]
+    harmonic_drives: tuple[str, ...]
+    amplifiers: tuple[str, ...]
+    sensors: tuple[str, ...]
+
+    @property
+    def n_combinations(self) -> int:
+        """Motors x drives x amplifiers x sensors (each drive at its one ratio)."""
+        return (
+            len(self.motors)
+            * len(self.harmonic_drives)
+            * len(self.amplifiers)
+            * max(len(self.sensors), 1)
+        )
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "joint": self.joint,
+            "joint_class": self.joint_class,
+            "motors": list(self.motors),
+            "harmonic_drives": list(self.harmonic_drives),
+            "amplifiers": list(self.amplifiers),
+            "sensors": list(self.sensors),
+            "combinations": self.n_combinations,
+        }
+
+
+def _part_name(value: Any, joint: int, field: str) -> str:
+    """The name the study's hardware gives a part (an inline entry's ``name``)."""
+    if isinstance(value, str):
+        return value
+    return str(value.get("name", f"joint{joint}_{field}"))
+
+
+def study_catalog(catalog: Catalog, hardware: Sequence[JointHardware]) -> Catalog:
+    """The catalogue with the study's inline parts added under their names (so a joint
+    may keep an inline amplifier or sensor of the study)."""
+    parts = {k: dict(v) for k, v in catalog.parts.items()}
+    for h in hardware:
+        for kind, part in (
+            ("motor", h.motor),
+            ("harmonic_drive", h.drive),
+            ("sensor", h.sensor),
+            ("amplifier", h.amplifier),
+            ("dac", h.dac),
+        ):
+            parts[kind].setdefault(part.name, part)
+    return Catalog(parts=parts, files=catalog.files)
+
+
+def resolve_candidates(
+    spec: StudySpec,
+    hardware: Sequence[JointHardware],
+    catalog: Catalog,
+    add_problem: Callable[[tuple[Any, ...], str], None],
+) -> tuple[JointCandidates, ...]:
+    """The candidate parts of every co-designed joint (:class:`JointCandidates`).
+
+    Problems (an unknown name, a drive at a ratio the study does not sell, a filter that
+    leaves nothing) go to ``add_problem(location, message)``, located in the study file.
+    """
+    cd = spec.codesign
+    if cd is None or not cd.enabled:
+        return ()
+    ratios = [float(r) for r in cd.ratios]
+    out = []
+    for i, joint in enumerate(cd.joints):
+        ps = cd.parts_of(i)
+        loc: tuple[Any, ...] = ("codesign", "parts", i) if isinstance(cd.parts, list) else (
+            "codesign", "parts",
+        )  # fmt: skip
+        jc = joint_class(joint)
+        study_hw = hardware[joint - 1] if joint - 1 < len(hardware) else None
+        motors = _names(catalog, "motor", ps.motors, jc, (*loc, "motors"), add_problem)
+        drives = _names(
+            catalog, "harmonic_drive", ps.harmonic_drives, jc, (*loc, "harmonic_drives"),
+            add_problem,
+        )  # fmt: skip
+        at_ratio = tuple(
+            d
+            for d in drives
+            if any(math.isclose(catalog.harmonic_drive(d).ratio, r) for r in ratios)
+        )
+        if isinstance(ps.harmonic_drives, list):
+            for d in drives:
+                if d not in at_ratio:
+                    add_problem(
+                        (*loc, "harmonic_drives"),
+                        f"{d} has ratio {catalog.harmonic_drive(d).ratio:g}, not one of "
+                        f"codesign.ratios ({', '.join(f'{r:g}' for r in ratios)})",
+                    )
+        elif drives and not at_ratio:
+            add_problem(
+                ("codesign", "ratios"),
+                f"no {jc}-class harmonic drive of the catalogue at ratios "
+                f"{', '.join(f'{r:g}' for r in ratios)} (joint {joint})",
+            )
+        if ps.amplifiers == "suited":
+            kinds = {catalog.motor(m).kind for m in motors}
+            amps = tuple(
+                a
+                for a in catalog.names("amplifier")
+                if kinds & set(catalog.amplifier(a).motor_kinds)
+            )
+            if motors and not amps:
+                add_problem(
+                    (*loc, "amplifiers"),
+                    f"no catalogue amplifier suits the motors of joint {joint} "
+                    f"(kinds {', '.join(sorted(kinds))})",
+                )
+        elif ps.amplifiers == "study":
+            amps = (study_hw.amplifier.name,) if study_hw is not None else ()
+        else:
+            amps = _names(
+                catalog, "amplifier", ps.amplifiers, jc, (*loc, "amplifiers"), add_problem
+            )
+        if ps.sensors == "study":
+            sensors: tuple[str, ...] = ()
+        else:
+            sensors = _names(catalog, "sensor", ps.sensors, jc, (*loc, "sensors"), add_problem)
+        out.append(JointCandidates(joint, jc, motors, at_ratio, amps, sensors))
+    return tuple(out)
+
+
+def _names(
+    catalog: Catalog,
+    kind: str,
+    choice: Any,
+    jc: str,
+    loc: tuple[Any, ...],
+    add_problem: Callable[[tuple[Any, ...], str], None],
+) -> tuple[str, ...]:
+    """Catalogue names of a choice: ``all`` (the joint class's) or a list (each checked)."""
+    if choice == "all":
+        names = catalog.names(kind, jc)
+        if not names:
+            add_problem(loc, f"the catalogue lists no {kind} for the {jc} joints")
+        return names
+    good = []
+    for k, name in enumerate(choice):
+        try:
+            getattr(catalog, kind)(name)
+        except CatalogError as exc:
+            add_problem((*loc, k), str(exc).partition(": ")[2] or str(exc))
+            continue
+        good.append(name)
+    return tuple(good)
+
+
+# --- the engine's inputs ------------------------------------------------------------
+
+
+def cycle_input(spec: StudySpec) -> dict[str, Any]:
+    """The study's standard cycle (``motion.cycle``) in SI, for the engine."""
+    motion = spec.motion
+    assert motion is not None and motion.cycle is not None
+    c = motion.cycle
+    cd = spec.codesign
+    payload = c.payload_kg if cd is None or cd.payload_kg is None else cd.payload_kg
+    return {
+        "kind": c.kind,
+        "start_m": tuple(c.start_m),
+        "direction": tuple(c.direction),
+        "payload_kg": payload,
+        "corner_radius_m": 1e-3 * c.corner_radius_mm,
+        "dwell_s": c.dwell_s,
+        "ambient_c": c.ambient_c,
+        "joint_limits": motion.joint_limits,
+    }
+
+
+def engine_settings(
+    cd: CodesignSpec, spec: StudySpec, candidates: Sequence[JointCandidates], settings_type: type
+) -> Any:
+    """The engine's ``CodesignSettings`` from the study's section (joints 0-based).
+
+    The candidate parts go in as the settings' per-joint part lists where the engine
+    takes them (``candidates``: one mapping of kind to names per joint).
+    """
+    import dataclasses
+
+    motion = spec.motion
+    n_grid = cd.n_grid if cd.n_grid is not None else (motion.n_grid if motion else 100)
+    payload = cycle_input(spec)["payload_kg"]
+    kwargs: dict[str, Any] = {
+        "joints": tuple(j - 1 for j in cd.joints),
+        "ratios": tuple(float(r) for r in cd.ratios),
+        "objective": cd.objective,
+        "weights": tuple(float(w) for w in cd.weights),
+        "payload_kg": float(payload),
+        "n_grid": int(n_grid),
+    }
+    fields = {f.name for f in dataclasses.fields(settings_type)}
+    if "candidates" in fields:
+        kwargs["candidates"] = tuple(
+            {
+                "motor": c.motors,
+                "harmonic_drive": c.harmonic_drives,
+                "amplifier": c.amplifiers,
+                "sensor": c.sensors,
+            }
+            for c in candidates
+        )
+    return settings_type(**{k: v for k, v in kwargs.items() if k in fields})
+
+
+class CapturingMap:
+    """A ``map`` that passes every call to the recording map and keeps the results that
+    are designs (they have ``sustained_cycle_time_s`` and ``moving_mass_kg``): the
+    candidates the report plots."""
+
+    def __init__(self, inner: Callable[..., Any]):
+        self.inner = inner
+        self.designs: list[Any] = []
+
+    def __call__(self, fn: Callable[..., Any], *iterables: Any) -> list[Any]:
+        results = list(self.inner(fn, *iterables))
+        for r in results:
+            if hasattr(r, "sustained_cycle_time_s") and hasattr(r, "moving_mass_kg"):
+                self.designs.append(r)
+        return results
+
+
+def run_codesign(
+    spec: StudySpec,
+    problem: Any,
+    arm: hc.Arm,
+    catalog: Catalog,
+    candidates: Sequence[JointCandidates],
+    base_hardware: Sequence[JointHardware],
+    map_fn: Callable[..., Any],
+    engine: Any = None,
+) -> tuple[Any, list[Any]]:
+    """Run the engine (:func:`design.codesign.codesign`) for the study's section.
+
+    Returns the engine's ``CodesignResult`` and the candidate designs its ``map`` calls
+    returned (for the report's figure). ``engine``: a module with ``codesign`` and
+    ``CodesignSettings`` (default :mod:`design.codesign`).
+    """
+    if engine is None:
+        from design import codesign as engine
+    cd = spec.codesign
+    assert cd is not None
+    settings = engine_settings(cd, spec, candidates, engine.CodesignSettings)
+    capture = CapturingMap(map_fn)
+    result = engine.codesign(
+        problem,
+        arm,
+        study_catalog(catalog, base_hardware),
+        cycle_input(spec),
+        settings,
+        base_hardware=tuple(base_hardware),
+        map=capture,
+    )
+    return result, capture.designs
+
+
+# --- the results ------------------------------------------------------------------
+
+
+def codesign_hardware(
+    options: Sequence[Any],
+    joints: Sequence[int],
+    base_hardware: Sequence[JointHardware],
+    catalog: Catalog,
+) -> tuple[JointHardware, ...]:
+    """The arm's hardware with the co-designed joints' parts (``options``, one per entry
+    of the 1-based ``joints``): catalogue motor, harmonic drive at the chosen ratio and
+    amplifier (and sensor, if chosen); every other joint, and the D/A, the study's.
+
+    Raises
+    ------
+    ModelError
+        A chosen ratio that is not the chosen drive's (a drive is sold at one ratio).
+    """
+    cat = study_catalog(catalog, base_hardware)
+    out = list(base_hardware)
+    for joint, o in zip(joints, options, strict=True):
+        base = base_hardware[joint - 1]
+        drive = cat.harmonic_drive(o.harmonic_drive)
+        if not math.isclose(drive.ratio, float(o.gear_ratio), rel_tol=1e-9):
+            raise ModelError(
+                f"codesign: joint {joint}'s drive {drive.name} has ratio {drive.ratio:g}, "
+                f"the design chose {float(o.gear_ratio):g}"
+            )
+        out[joint - 1] = JointHardware(
+            motor=cat.motor(o.motor),
+            drive=drive,
+            sensor=cat.sensor(o.sensor) if getattr(o, "sensor", None) else base.sensor,
+            amplifier=cat.amplifier(o.amplifier),
+            dac=base.dac,
+        )
+    return tuple(out)
+
+
+def _design_block(design: Any, joints: Sequence[int]) -> dict[str, Any]:
+    """The contract's keys of one design plus its details (docs/output.md)."""
+    peaks = [float(v) for v in design.peak_joint_speed_deg_s]
+    parts = [
+        {
+            "joint": j,
+            "motor": o.motor,
+            "harmonic_drive": o.harmonic_drive,
+            "amplifier": o.amplifier,
+            "sensor": getattr(o, "sensor", None),
+            "gear_ratio": float(o.gear_ratio),
+            "peak_joint_speed_deg_s": _peak_of(peaks, k, j, len(joints)),
+        }
+        for k, (j, o) in enumerate(zip(joints, design.options, strict=True))
+    ]
+    return {
+        "cycle_time_s": _num(design.cycle_time_s),
+        "sustained_cycle_time_s": _num(design.sustained_cycle_time_s),
+        "moving_mass_kg": _num(design.moving_mass_kg),
+        "parts": parts,
+        "gear_ratios": [float(o.gear_ratio) for o in design.options],
+        "parameters": {k: float(v) for k, v in dict(design.parameters).items()},
+        "peak_joint_speed_deg_s": [float(v) for v in design.peak_joint_speed_deg_s],
+        "checks": [dict(c) for c in design.checks],
+        "limiting": list(design.limiting),
+    }
+
+
+def _peak_of(peaks: Sequence[float], k: int, joint: int, n_parts: int) -> float | None:
+    """The ``k``-th co-designed joint's (1-based ``joint``) peak speed: ``peaks`` holds one
+    per co-designed joint or one per joint of the arm."""
+    if len(peaks) == n_parts:
+        return float(peaks[k])
+    return float(peaks[joint - 1]) if joint - 1 < len(peaks) else None
+
+
+def _num(v: Any) -> float | None:
+    return None if v is None or not math.isfinite(float(v)) else float(v)
+
+
+def speed_comparison(parts: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """The cycle's peak speed of each co-designed joint of joints 1-3 against the
+    400 deg/s target and the commercial arms' (:data:`COMMERCIAL_SPEEDS_DEG_S`)."""
+    rows = []
+    for p in parts:
+        j, v = int(p["joint"]), p.get("peak_joint_speed_deg_s")
+        if j > 3 or v is None:
+            continue
+        rows.append(
+            {
+                "joint": j,
+                "peak_deg_s": float(v),
+                "target_deg_s": SPEED_TARGET_DEG_S,
+                "reaches_target": bool(v >= SPEED_TARGET_DEG_S),
+                **{f"{arm}_deg_s": s[j - 1] for arm, s in COMMERCIAL_SPEEDS_DEG_S.items()},
+            }
+        )
+    return rows
+
+
+def codesign_summary(
+    result: Any,
+    cd: CodesignSpec,
+    mechanism: str,
+    candidates: Sequence[JointCandidates],
+    designs: Sequence[Any],
+) -> dict[str, Any]:
+    """summary.json's ``codesign``: the issue's contract (``cycle``, ``sequential``,
+    ``codesign``, ``gain``) from the engine's ``to_summary()``, with the details the
+    report needs (docs/output.md)."""
+    joints = list(cd.joints)
+    block: dict[str, Any] = dict(result.to_summary())
+    for key in ("sequential", "codesign"):
+        mine = _design_block(getattr(result, key), joints)
+        given = dict(block.get(key) or {})
+        block[key] = {**mine, **given}
+    block.setdefault("cycle", dict(result.cycle))
+    block.setdefault("gain", _num(result.gain))
+    block.update(
+        {
+            "mechanism": mechanism,
+            "joints": joints,
+            "objective": cd.objective,
+            "weights": list(cd.weights),
+            "ratios": [float(r) for r in cd.ratios],
+            "method": result.method,
+            "n_candidates": int(result.n_candidates),
+            "n_evaluated": int(result.n_evaluated),
+            "n_pruned": int(result.n_pruned),
+            "binding": [dict(b) for b in result.binding],
+            "candidates": [c.as_dict() for c in candidates],
+            "n_designs_plotted": len(designs),
+            "joint_speeds": {
+                k: speed_comparison(block[k]["parts"]) for k in ("sequential", "codesign")
+            },
+            "speed_target_deg_s": SPEED_TARGET_DEG_S,
+            "commercial_speeds_deg_s": {k: list(v) for k, v in COMMERCIAL_SPEEDS_DEG_S.items()},
+        }
+    )
+    return block
+
+
+def codesign_tables(
+    block: Mapping[str, Any], designs: Sequence[Any], joints: Sequence[int]
+) -> dict[str, pd.DataFrame]:
+    """``codesign_designs.csv`` (one row per design and joint), ``codesign_checks.csv``
+    (the engine's checks of both designs) and ``codesign_candidates.csv`` (every
+    candidate design the engine evaluated through its ``map``)."""
+    rows = []
+    for key in ("sequential", "codesign"):
+        d = block[key]
+        for p in d["parts"]:
+            rows.append(
+                {
+                    "design": key,
+                    **p,
+                    "cycle_time_s": d["cycle_time_s"],
+                    "sustained_cycle_time_s": d["sustained_cycle_time_s"],
+                    "moving_mass_kg": d["moving_mass_kg"],
+                }
+            )
+    checks = [
+        {"design": key, **c} for key in ("sequential", "codesign") for c in block[key]["checks"]
+    ]
+    cand = []
+    for i, d in enumerate(designs):
+        row: dict[str, Any] = {
+            "candidate": i,
+            "cycle_time_s": _num(d.cycle_time_s),
+            "sustained_cycle_time_s": _num(d.sustained_cycle_time_s),
+            "moving_mass_kg": _num(d.moving_mass_kg),
+            "feasible": all(bool(c.get("passed", True)) for c in d.checks),
+        }
+        for j, o in zip(joints, d.options, strict=False):
+            row[f"motor{j}"] = o.motor
+            row[f"harmonic_drive{j}"] = o.harmonic_drive
+            row[f"gear_ratio{j}"] = float(o.gear_ratio)
+        cand.append(row)
+    return {
+        "codesign_designs.csv": pd.DataFrame(rows),
+        "codesign_checks.csv": pd.DataFrame(checks),
+        "codesign_candidates.csv": pd.DataFrame(cand),
+    }
