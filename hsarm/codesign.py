@@ -83,7 +83,9 @@ def joint_class(joint: int) -> str:
 class JointCandidates:
     """The parts the co-design may choose for one joint (catalogue names).
 
-    ``sensors`` empty: the joint keeps the study's sensor (``sensors: study``).
+    ``amplifiers_for``: the amplifiers each motor may be paired with (``suited``: those
+    made for its kind; else every listed amplifier). ``sensors`` empty: the joint keeps
+    the study's sensor (``sensors: study``).
     """
 
     joint: int
@@ -92,16 +94,17 @@ class JointCandidates:
     harmonic_drives: tuple[str, ...]
     amplifiers: tuple[str, ...]
     sensors: tuple[str, ...]
+    amplifiers_for: tuple[tuple[str, tuple[str, ...]], ...] = ()
+
+    def amplifiers_of(self, motor: str) -> tuple[str, ...]:
+        """The amplifiers ``motor`` may be paired with."""
+        return dict(self.amplifiers_for).get(motor, self.amplifiers)
 
     @property
     def n_combinations(self) -> int:
-        """Motors x drives x amplifiers x sensors (each drive at its one ratio)."""
-        return (
-            len(self.motors)
-            * len(self.harmonic_drives)
-            * len(self.amplifiers)
-            * max(len(self.sensors), 1)
-        )
+        """Motor-amplifier pairs x drives x sensors (each drive at its one ratio)."""
+        pairs = sum(len(self.amplifiers_of(m)) for m in self.motors)
+        return pairs * len(self.harmonic_drives) * max(len(self.sensors), 1)
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -111,6 +114,7 @@ class JointCandidates:
             "harmonic_drives": list(self.harmonic_drives),
             "amplifiers": list(self.amplifiers),
             "sensors": list(self.sensors),
+            "amplifiers_for": {m: list(a) for m, a in self.amplifiers_for},
             "combinations": self.n_combinations,
         }
 
@@ -185,19 +189,28 @@ def resolve_candidates(
                 f"no {jc}-class harmonic drive of the catalogue at ratios "
                 f"{', '.join(f'{r:g}' for r in ratios)} (joint {joint})",
             )
+        pairs: tuple[tuple[str, tuple[str, ...]], ...] = ()
         if ps.amplifiers == "suited":
-            kinds = {catalog.motor(m).kind for m in motors}
-            amps = tuple(
-                a
-                for a in catalog.names("amplifier")
-                if kinds & set(catalog.amplifier(a).motor_kinds)
+            every = catalog.names("amplifier")
+            pairs = tuple(
+                (
+                    m,
+                    tuple(
+                        a
+                        for a in every
+                        if catalog.motor(m).kind in catalog.amplifier(a).motor_kinds
+                    ),
+                )
+                for m in motors
             )
-            if motors and not amps:
+            unpaired = [m for m, a in pairs if not a]
+            if unpaired:
                 add_problem(
                     (*loc, "amplifiers"),
-                    f"no catalogue amplifier suits the motors of joint {joint} "
-                    f"(kinds {', '.join(sorted(kinds))})",
+                    f"no catalogue amplifier suits motor {unpaired[0]} of joint {joint} "
+                    f"(kind {catalog.motor(unpaired[0]).kind})",
                 )
+            amps = tuple(sorted({a for _, group in pairs for a in group}))
         elif ps.amplifiers == "study":
             amps = (study_hw.amplifier.name,) if study_hw is not None else ()
         else:
@@ -208,7 +221,7 @@ def resolve_candidates(
             sensors: tuple[str, ...] = ()
         else:
             sensors = _names(catalog, "sensor", ps.sensors, jc, (*loc, "sensors"), add_problem)
-        out.append(JointCandidates(joint, jc, motors, at_ratio, amps, sensors))
+        out.append(JointCandidates(joint, jc, motors, at_ratio, amps, sensors, pairs))
     return tuple(out)
 
 
@@ -288,6 +301,7 @@ def engine_settings(
                 "harmonic_drive": c.harmonic_drives,
                 "amplifier": c.amplifiers,
                 "sensor": c.sensors,
+                "amplifiers_for": dict(c.amplifiers_for),
             }
             for c in candidates
         )
