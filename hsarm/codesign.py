@@ -42,6 +42,7 @@ __all__ = [
     "codesign_summary",
     "codesign_tables",
     "cycle_input",
+    "engine_module",
     "engine_settings",
     "joint_class",
     "resolve_candidates",
@@ -308,6 +309,14 @@ def engine_settings(
     return settings_type(**{k: v for k, v in kwargs.items() if k in fields})
 
 
+def engine_module() -> Any:
+    """The co-design engine, :mod:`design.codesign` (its ``codesign`` and
+    ``CodesignSettings``)."""
+    from design import codesign
+
+    return codesign
+
+
 class CapturingMap:
     """A ``map`` that passes every call to the recording map and keeps the results that
     are designs (they have ``sustained_cycle_time_s`` and ``moving_mass_kg``): the
@@ -342,7 +351,7 @@ def run_codesign(
     ``CodesignSettings`` (default :mod:`design.codesign`).
     """
     if engine is None:
-        from design import codesign as engine
+        engine = engine_module()
     cd = spec.codesign
     assert cd is not None
     settings = engine_settings(cd, spec, candidates, engine.CodesignSettings)
@@ -416,8 +425,9 @@ def _design_block(design: Any, joints: Sequence[int]) -> dict[str, Any]:
         "cycle_time_s": _num(design.cycle_time_s),
         "sustained_cycle_time_s": _num(design.sustained_cycle_time_s),
         "moving_mass_kg": _num(design.moving_mass_kg),
-        "parts": parts,
+        "parts": [[p["motor"], p["harmonic_drive"], p["amplifier"]] for p in parts],
         "gear_ratios": [float(o.gear_ratio) for o in design.options],
+        "drive_trains": parts,
         "parameters": {k: float(v) for k, v in dict(design.parameters).items()},
         "peak_joint_speed_deg_s": [float(v) for v in design.peak_joint_speed_deg_s],
         "checks": [dict(c) for c in design.checks],
@@ -465,8 +475,8 @@ def codesign_summary(
     designs: Sequence[Any],
 ) -> dict[str, Any]:
     """summary.json's ``codesign``: the issue's contract (``cycle``, ``sequential``,
-    ``codesign``, ``gain``) from the engine's ``to_summary()``, with the details the
-    report needs (docs/output.md)."""
+    ``codesign``, ``gain``) as the engine's ``to_summary()`` gives it (its keys win), with
+    the details the report needs (``drive_trains``, ``checks``, ...; docs/output.md)."""
     joints = list(cd.joints)
     block: dict[str, Any] = dict(result.to_summary())
     for key in ("sequential", "codesign"):
@@ -490,7 +500,7 @@ def codesign_summary(
             "candidates": [c.as_dict() for c in candidates],
             "n_designs_plotted": len(designs),
             "joint_speeds": {
-                k: speed_comparison(block[k]["parts"]) for k in ("sequential", "codesign")
+                k: speed_comparison(block[k]["drive_trains"]) for k in ("sequential", "codesign")
             },
             "speed_target_deg_s": SPEED_TARGET_DEG_S,
             "commercial_speeds_deg_s": {k: list(v) for k, v in COMMERCIAL_SPEEDS_DEG_S.items()},
@@ -508,7 +518,7 @@ def codesign_tables(
     rows = []
     for key in ("sequential", "codesign"):
         d = block[key]
-        for p in d["parts"]:
+        for p in d["drive_trains"]:
             rows.append(
                 {
                     "design": key,

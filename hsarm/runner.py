@@ -1044,7 +1044,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
     if run.setup.codesign:
         with run.phase("codesign"):
             codesign, chosen, hardware, extra_moves = _codesign(run, selection.selected)
-            hw_key = codesign["codesign"]["parts"]
+            hw_key = codesign["codesign"]["drive_trains"]
     _export(run, chosen)
     with run.phase("validate"):
         validation = _validate(run, chosen, hardware, hw_key=hw_key, extra_moves=extra_moves)

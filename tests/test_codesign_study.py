@@ -1,0 +1,412 @@
+"""The study side of the drive-train co-design (issue 13): the ``codesign`` section of the
+schema, the candidate parts resolved from the catalogue, the runner's ``codesign`` phase
+end to end (cases recorded, summary.json's contract, tables, the co-designed arm exported
+and validated in closed loop) and the report section.
+
+The phase runs here with :class:`StandIn`, a small engine written in this file only: it
+enumerates one part set shared by the co-designed joints (no mechanism variables), times
+the standard cycle of each through the study's ``map`` and keeps the shortest sustained
+one. It exercises the glue (settings, executor, hardware hand-back, export, validation),
+not the engine's optimisation, which tests/test_codesign.py covers.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import sqlite3
+import types
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import hsarm.codesign as glue
+from hsarm.resolve import prepare_study
+from hsarm.runner import run_study
+from hsarm.study import parse_study
+from hsarm_core.errors import ModelError, StudyConfigError
+from hsarm_core.hardware import JointHardware, apply_hardware, load_catalog
+
+ROOT = Path(__file__).resolve().parent.parent
+STUDY = ROOT / "studies" / "codesign_cycle.yaml"
+
+# --- the stand-in engine (test-only) -------------------------------------------------
+
+
+@dataclass(frozen=True)
+class JointOption:
+    motor: str
+    harmonic_drive: str
+    amplifier: str
+    gear_ratio: float
+    sensor: str | None = None
+
+
+@dataclass(frozen=True)
+class CodesignSettings:
+    joints: tuple[int, ...] = (0, 1, 2)
+    ratios: tuple[float, ...] = (50, 80, 100, 120, 160)
+    objective: str = "sustained_cycle_time"
+    weights: tuple[float, float] = (1.0, 0.0)
+    payload_kg: float = 1.0
+    n_grid: int = 100
+    candidates: tuple[Mapping[str, Any], ...] = ()
+
+
+@dataclass(frozen=True)
+class DrivetrainDesign:
+    parameters: Mapping[str, float]
+    options: tuple[JointOption, ...]
+    cycle_time_s: float
+    sustained_cycle_time_s: float
+    moving_mass_kg: float
+    peak_joint_speed_deg_s: tuple[float, ...]
+    checks: tuple[Mapping[str, Any], ...]
+    limiting: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class CodesignResult:
+    cycle: Mapping[str, Any]
+    sequential: DrivetrainDesign
+    codesign: DrivetrainDesign
+    gain: float
+    method: str
+    n_candidates: int
+    n_evaluated: int
+    n_pruned: int
+    binding: tuple[Mapping[str, Any], ...] = field(default=())
+
+    def to_summary(self) -> dict:
+        def block(d: DrivetrainDesign) -> dict:
+            return {
+                "cycle_time_s": d.cycle_time_s,
+                "sustained_cycle_time_s": d.sustained_cycle_time_s,
+                "moving_mass_kg": d.moving_mass_kg,
+                "parts": [o.motor for o in d.options],
+                "gear_ratios": [o.gear_ratio for o in d.options],
+            }
+
+        return {
+            "cycle": dict(self.cycle),
+            "sequential": block(self.sequential),
+            "codesign": block(self.codesign),
+            "gain": self.gain,
+        }
+
+
+def _evaluate(
+    arm: Any, hardware: tuple, cycle: Mapping[str, Any], n_grid: int, options: tuple, mass: float
+) -> DrivetrainDesign:
+    """One candidate: the standard cycle timed on the arm with its hardware."""
+    from hsarm_core.motion import standard_cycle, sustained_cycle
+
+    try:
+        timing = standard_cycle(
+            apply_hardware(arm, hardware), cycle["start_m"], cycle["direction"],
+            hardware=hardware, payload_kg=cycle["payload_kg"],
+            corner_radius=cycle["corner_radius_m"], n_grid=n_grid,
+        )  # fmt: skip
+    except ModelError as exc:  # the hardware cannot move the cycle at all
+        check = {"name": "cycle_traversable", "joint": None, "passed": False, "note": str(exc)}
+        inf = float("inf")
+        return DrivetrainDesign({}, options, inf, inf, mass, (), (check,), ("cycle",))
+    sustained = sustained_cycle(timing.arm, timing.trajectory, hardware, dt=1e-3)
+    t = np.linspace(0.0, timing.trajectory.duration, 400)
+    _, qd, _ = timing.trajectory.evaluate(t)
+    peaks = tuple(float(v) for v in np.degrees(np.abs(qd).max(axis=0)))
+    return DrivetrainDesign(
+        {}, options, timing.cycle_time, sustained.period, mass, peaks,
+        ({"name": "sustainable", "joint": None, "passed": bool(sustained.sustainable)},),
+        tuple(sustained.limiting),
+    )  # fmt: skip
+
+
+def _codesign(problem, arm, catalog, cycle, settings, *, base_hardware, map=map):
+    """Every part set of the first joint's candidates on all co-designed joints."""
+    cand = settings.candidates[0]
+    params = {v.name: v.start for v in problem.variables}
+    mass = float(problem.evaluate(problem.parameters(params))["objectives"]["moving_mass"])
+    sets, hardware = [], []
+    for m in cand["motor"]:
+        for d in cand["harmonic_drive"]:
+            for a in cand["amplifiers_for"].get(m, cand["amplifier"]):
+                ratio = catalog.harmonic_drive(d).ratio
+                options = tuple(JointOption(m, d, a, ratio) for _ in settings.joints)
+                hw = list(base_hardware)
+                for j in settings.joints:
+                    hw[j] = JointHardware(
+                        catalog.motor(m), catalog.harmonic_drive(d), hw[j].sensor,
+                        catalog.amplifier(a), hw[j].dac,
+                    )  # fmt: skip
+                sets.append(options)
+                hardware.append(tuple(hw))
+    n = len(sets)
+    designs = list(
+        map(_evaluate, [arm] * n, hardware, [cycle] * n, [settings.n_grid] * n, sets, [mass] * n)
+    )
+    designs = [
+        DrivetrainDesign(params, d.options, d.cycle_time_s, d.sustained_cycle_time_s,
+                         d.moving_mass_kg, d.peak_joint_speed_deg_s, d.checks, d.limiting)
+        for d in designs
+    ]  # fmt: skip
+    best = min(designs, key=lambda d: d.sustained_cycle_time_s)
+    return CodesignResult(
+        dict(cycle), designs[0], best, best.sustained_cycle_time_s / designs[0].sustained_cycle_time_s,
+        "enumeration (test stand-in)", n, n, 0,
+    )  # fmt: skip
+
+
+StandIn = types.SimpleNamespace(codesign=_codesign, CodesignSettings=CodesignSettings)
+
+# --- the small study ------------------------------------------------------------------
+
+SMALL_CODESIGN = """codesign:
+  joints: [2, 3]
+  ratios: [80, 100]
+  objective: sustained_cycle_time
+  parts:
+    motors: [beckhoff_am8122_0fh1, beckhoff_am8121_xfx0]
+    harmonic_drives: [hd_csg_25_100, hd_csg_25_80]
+    amplifiers: [beckhoff_elm7221]
+  validate_cycle: true
+"""
+
+
+def _small_text(codesign: str = SMALL_CODESIGN) -> str:
+    """studies/codesign_cycle.yaml reduced to seconds: a coarse workspace, two starts, a
+    coarse time grid, two joints of two motors x two drives, two repetitions."""
+    text = STUDY.read_text()
+    text = re.sub(r"n: 13", "n: 3", text)
+    text = text.replace("solver: {n_starts: 8}", "solver: {n_starts: 2}")
+    text = text.replace("n_grid: 100", "n_grid: 30")
+    text = text[: text.index("codesign:\n")] + codesign + text[text.index("\nvalidation:") :]
+    return text.replace(
+        "  repetitions: 10\n  moves: thesis\n",
+        "  repetitions: 2\n  moves:\n    - {name: shoulder, from_deg: [0, 20, -30, 0, 0, 0], "
+        "to_deg: [10, 40, -10, 0, 0, 0], profile: cubic}\n",
+    )
+
+
+def _write(tmp: Path, text: str, name: str = "cd.yaml") -> Path:
+    path = tmp / name
+    path.write_text(text)
+    return path
+
+
+# --- schema and resolution ---------------------------------------------------------------
+
+
+def test_the_bundled_study_resolves_its_candidates_from_the_catalogue():
+    setup = prepare_study(STUDY)
+    cd = setup.spec.codesign
+    assert cd is not None and cd.joints == [1, 2, 3] and cd.objective == "sustained_cycle_time"
+    catalog = load_catalog()
+    assert [c.joint for c in setup.codesign] == [1, 2, 3]
+    for c in setup.codesign:
+        assert c.joint_class == "base"
+        assert set(c.motors) == set(catalog.names("motor", "base"))
+        # 'all' drives of the class, only at the study's ratios
+        assert {catalog.harmonic_drive(d).ratio for d in c.harmonic_drives} <= set(cd.ratios)
+        assert set(c.harmonic_drives) <= set(catalog.names("harmonic_drive", "base"))
+        for m in c.motors:  # 'suited': each motor with the amplifiers made for its kind
+            kind = catalog.motor(m).kind
+            assert c.amplifiers_of(m)
+            assert all(kind in catalog.amplifier(a).motor_kinds for a in c.amplifiers_of(m))
+        assert c.n_combinations == sum(len(c.amplifiers_of(m)) for m in c.motors) * len(
+            c.harmonic_drives
+        )
+
+
+def test_settings_map_the_section_to_the_engines_fields():
+    spec, _ = parse_study(_small_text())
+    setup_like = glue.JointCandidates(2, "base", ("m",), ("d",), ("a",), ())
+    settings = glue.engine_settings(spec.codesign, spec, [setup_like, setup_like], CodesignSettings)
+    assert settings.joints == (1, 2)  # 1-based in the study, 0-based in the engine
+    assert settings.ratios == (80.0, 100.0) and settings.n_grid == 30
+    assert settings.payload_kg == 1.0  # the cycle's payload by default
+    assert settings.candidates[0]["motor"] == ("m",)
+
+
+@pytest.mark.parametrize(
+    ("codesign", "message"),
+    [
+        (
+            "codesign:\n  joints: [2, 2]\n",
+            r"codesign.joints: a joint listed twice",
+        ),
+        (
+            "codesign:\n  objective: weighted\n  weights: [0, 0]\n",
+            r"codesign.weights: the weighted objective needs a positive weight",
+        ),
+        (
+            "codesign:\n  joints: [1, 2]\n  parts: [{motors: all}]\n",
+            r"codesign.parts: expected one entry per joint \(2\)",
+        ),
+        (
+            "codesign:\n  ratios: [-5]\n",
+            r"codesign.ratios\[0\]: Input should be greater than 1",
+        ),
+        (
+            "codesign:\n  parts: {motors: []}\n",
+            r"codesign.parts.motors: needs at least one part name",
+        ),
+    ],
+)
+def test_schema_errors_are_one_line(tmp_path, codesign, message):
+    path = _write(tmp_path, _small_text(codesign))
+    with pytest.raises(StudyConfigError) as info:
+        prepare_study(path)
+    lines = info.value.problems
+    assert any(re.search(message, line) for line in lines), lines
+    assert all(line.startswith(f"{path}:") for line in lines)
+
+
+def test_resolution_errors_name_the_part_and_the_line(tmp_path):
+    text = _small_text(
+        "codesign:\n  joints: [2]\n  ratios: [80]\n  parts:\n"
+        "    motors: [beckhoff_am8122_0fh1, no_such_motor]\n"
+        "    harmonic_drives: [hd_csg_25_100]\n"
+    )
+    path = _write(tmp_path, text)
+    with pytest.raises(StudyConfigError) as info:
+        prepare_study(path)
+    lines = info.value.problems
+    unknown = [ln for ln in lines if "unknown motor 'no_such_motor'" in ln]
+    assert unknown and "codesign.parts.motors[1]" in unknown[0]
+    line_no = text.splitlines().index("    motors: [beckhoff_am8122_0fh1, no_such_motor]") + 1
+    assert unknown[0].startswith(f"{path}:{line_no} ")
+    ratio = [ln for ln in lines if "hd_csg_25_100 has ratio 100, not one of" in ln]
+    assert ratio and "codesign.parts.harmonic_drives" in ratio[0]
+
+
+def test_codesign_needs_the_cycle(tmp_path):
+    text = _small_text()
+    text = text[: text.index("motion:\n")] + text[text.index("codesign:\n") :]
+    with pytest.raises(StudyConfigError, match=r"codesign: needs motion.cycle"):
+        prepare_study(_write(tmp_path, text))
+
+
+# --- the phase end to end ------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def codesign_run(tmp_path_factory):
+    mp = pytest.MonkeyPatch()
+    mp.setattr(glue, "engine_module", lambda: StandIn)
+    tmp = tmp_path_factory.mktemp("codesign")
+    out = tmp / "run"
+    try:
+        summary = run_study(_write(tmp, _small_text()), out_dir=out, quiet=True, report=True)
+    finally:
+        mp.undo()
+    return summary, out
+
+
+def test_summary_holds_the_contract(codesign_run):
+    _, out = codesign_run
+    s = json.loads((out / "summary.json").read_text())
+    cd = s["codesign"]
+    assert {"cycle", "sequential", "codesign", "gain"} <= set(cd)
+    for key in ("sequential", "codesign"):
+        d = cd[key]
+        assert {
+            "cycle_time_s",
+            "sustained_cycle_time_s",
+            "moving_mass_kg",
+            "parts",
+            "gear_ratios",
+        } <= set(d)
+        assert len(d["gear_ratios"]) == 2 and set(d["gear_ratios"]) <= {80.0, 100.0}
+        assert 0 < d["cycle_time_s"] <= d["sustained_cycle_time_s"]
+        assert len(d["parts"]) == 2  # the engine's own entries kept as given
+        assert d["parts"] == [o["motor"] for o in d["drive_trains"]]
+    assert cd["gain"] == pytest.approx(
+        cd["codesign"]["sustained_cycle_time_s"] / cd["sequential"]["sustained_cycle_time_s"]
+    )
+    assert cd["gain"] <= 1.0  # the stand-in keeps the best of candidates holding the first
+    assert cd["joints"] == [2, 3] and cd["mechanism"] == "five_bar"
+    assert cd["n_candidates"] == 4 == cd["n_designs_plotted"]
+    assert [r["joint"] for r in cd["joint_speeds"]["codesign"]] == [2, 3]
+    assert s["metadata"]["codesign"]["gain"]["unit"] == "-"
+
+
+def test_every_candidate_is_a_recorded_case(codesign_run):
+    _, out = codesign_run
+    cases = pd.read_sql("select kind, status from cases", sqlite3.connect(out / "cases.sqlite"))
+    assert (cases["kind"] == "codesign:candidate").sum() == 4
+    assert (cases["kind"] == "codesign:result").sum() == 1
+
+
+def test_tables_are_written_and_listed(codesign_run):
+    _, out = codesign_run
+    s = json.loads((out / "summary.json").read_text())
+    for name in ("codesign_designs.csv", "codesign_checks.csv", "codesign_candidates.csv"):
+        assert name in s["tables"] and (out / "tables" / name).exists()
+    designs = pd.read_csv(out / "tables" / "codesign_designs.csv")
+    assert set(designs["design"]) == {"sequential", "codesign"}
+    assert list(designs["joint"]) == [2, 3, 2, 3]
+    cand = pd.read_csv(out / "tables" / "codesign_candidates.csv")
+    assert len(cand) == 4 and cand["sustained_cycle_time_s"].min() == pytest.approx(
+        s["codesign"]["codesign"]["sustained_cycle_time_s"]
+    )
+
+
+def _armature(mjcf: str) -> dict[str, float]:
+    return {
+        m.group(1): float(m.group(2))
+        for m in re.finditer(r'<joint[^>]*name="([^"]+)"[^>]*armature="([^"]+)"', mjcf)
+    }
+
+
+def test_the_exported_and_validated_arm_carries_the_codesigned_hardware(codesign_run):
+    _, out = codesign_run
+    s = json.loads((out / "summary.json").read_text())
+    chosen = s["codesign"]["codesign"]["drive_trains"]
+    rows = {r["joint"]: r for r in s["hardware"]}
+    catalog = load_catalog()
+    for p in chosen:
+        row = rows[p["joint"]]
+        assert row["motor"] == p["motor"] and row["harmonic_drive"] == p["harmonic_drive"]
+        assert row["amplifier"] == p["amplifier"] and row["gear_ratio"] == p["gear_ratio"]
+    assert rows[1]["motor"] == "beckhoff_am8122_0fh1"  # joint 1 keeps the study's part
+    # the exported arm: its reflected inertia N^2 (J_rotor + J_wg) is the chosen parts'
+    from hsarm_core import load_arm
+
+    arm = apply_hardware(load_arm("thesis"), prepare_study(out / "study.yaml").hardware)
+    armature = sorted(_armature((out / "arm.mjcf").read_text()).values())
+    for p in chosen:
+        m, d = catalog.motor(p["motor"]), catalog.harmonic_drive(p["harmonic_drive"])
+        expected = d.ratio**2 * (m.rotor_inertia + d.wave_generator_inertia)
+        assert any(abs(a - expected) <= 1e-9 * expected for a in armature), (expected, armature)
+    assert arm.joints[1].gear_ratio == 100.0  # the study's file itself is unchanged
+    urdf = (out / "arm.urdf").read_text()
+    assert urdf.startswith("<?xml")
+
+
+def test_the_codesigned_arm_is_validated_on_its_cycle(codesign_run):
+    _, out = codesign_run
+    s = json.loads((out / "summary.json").read_text())
+    names = [m["name"] for m in s["validation"]["per_move"]]
+    assert names == ["shoulder", "codesign_cycle"]
+    verdict = s["codesign"]["closed_loop"]
+    assert verdict["validated"] and verdict["moves"] == ["codesign_cycle"]
+    failed = [c for c in s["validation"]["checks"] if not c["passed"]]
+    assert verdict["passed"] == s["validation"]["passed"] == (not failed)
+    assert len(verdict["failed_checks"]) == len(failed)
+    # the motion section times the cycle with the co-designed hardware too
+    assert s["motion"]["cycle_time_s"] == pytest.approx(
+        s["codesign"]["codesign"]["cycle_time_s"], rel=1e-9
+    )
+
+
+def test_the_report_has_the_codesign_section(codesign_run):
+    _, out = codesign_run
+    html = (out / "report.html").read_text()
+    assert "Drive-train co-design" in html
+    assert "codesign_candidates.csv" in html and "450" in html
