@@ -21,7 +21,7 @@ The co-designed arm is the one the runner validates in closed loop and exports.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -85,8 +85,8 @@ class JointCandidates:
     """The parts the co-design may choose for one joint (catalogue names).
 
     ``amplifiers_for``: the amplifiers each motor may be paired with (``suited``: those
-    made for its kind; else every listed amplifier). ``sensors`` empty: the joint keeps
-    the study's sensor (``sensors: study``).
+    made for its kind; else every listed amplifier). The sensor and the D/A stay the
+    study's.
     """
 
     joint: int
@@ -94,7 +94,6 @@ class JointCandidates:
     motors: tuple[str, ...]
     harmonic_drives: tuple[str, ...]
     amplifiers: tuple[str, ...]
-    sensors: tuple[str, ...]
     amplifiers_for: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
     def amplifiers_of(self, motor: str) -> tuple[str, ...]:
@@ -103,9 +102,10 @@ class JointCandidates:
 
     @property
     def n_combinations(self) -> int:
-        """Motor-amplifier pairs x drives x sensors (each drive at its one ratio)."""
-        pairs = sum(len(self.amplifiers_of(m)) for m in self.motors)
-        return pairs * len(self.harmonic_drives) * max(len(self.sensors), 1)
+        """Motor-amplifier pairs x drives (each drive at its one ratio): the joint's options
+        before the engine's own pairing rule (it may drop pairs, e.g. an amplifier short of
+        the motor's continuous current)."""
+        return sum(len(self.amplifiers_of(m)) for m in self.motors) * len(self.harmonic_drives)
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -114,22 +114,14 @@ class JointCandidates:
             "motors": list(self.motors),
             "harmonic_drives": list(self.harmonic_drives),
             "amplifiers": list(self.amplifiers),
-            "sensors": list(self.sensors),
             "amplifiers_for": {m: list(a) for m, a in self.amplifiers_for},
             "combinations": self.n_combinations,
         }
 
 
-def _part_name(value: Any, joint: int, field: str) -> str:
-    """The name the study's hardware gives a part (an inline entry's ``name``)."""
-    if isinstance(value, str):
-        return value
-    return str(value.get("name", f"joint{joint}_{field}"))
-
-
 def study_catalog(catalog: Catalog, hardware: Sequence[JointHardware]) -> Catalog:
-    """The catalogue with the study's inline parts added under their names (so a joint
-    may keep an inline amplifier or sensor of the study)."""
+    """The catalogue with the study's inline parts added under their names (the joints
+    the co-design does not choose keep them)."""
     parts = {k: dict(v) for k, v in catalog.parts.items()}
     for h in hardware:
         for kind, part in (
@@ -144,85 +136,63 @@ def study_catalog(catalog: Catalog, hardware: Sequence[JointHardware]) -> Catalo
 
 
 def resolve_candidates(
-    spec: StudySpec,
-    hardware: Sequence[JointHardware],
-    catalog: Catalog,
-    add_problem: Callable[[tuple[Any, ...], str], None],
+    spec: StudySpec, catalog: Catalog, add_problem: Callable[[tuple[Any, ...], str], None]
 ) -> tuple[JointCandidates, ...]:
     """The candidate parts of every co-designed joint (:class:`JointCandidates`).
 
-    Problems (an unknown name, a drive at a ratio the study does not sell, a filter that
-    leaves nothing) go to ``add_problem(location, message)``, located in the study file.
+    Problems (an unknown name, a drive at a ratio the study does not allow, a filter that
+    leaves nothing) go to ``add_problem(location, message)``, located in the study file;
+    each is reported once, not once per joint.
     """
     cd = spec.codesign
     if cd is None or not cd.enabled:
         return ()
+    seen: set[str] = set()
+
+    def once(loc: tuple[Any, ...], message: str) -> None:
+        if message not in seen:
+            seen.add(message)
+            add_problem(loc, message)
+
     ratios = [float(r) for r in cd.ratios]
+    ps, loc = cd.parts, ("codesign", "parts")
     out = []
-    for i, joint in enumerate(cd.joints):
-        ps = cd.parts_of(i)
-        loc: tuple[Any, ...] = ("codesign", "parts", i) if isinstance(cd.parts, list) else (
-            "codesign", "parts",
-        )  # fmt: skip
+    for joint in cd.joints:
         jc = joint_class(joint)
-        study_hw = hardware[joint - 1] if joint - 1 < len(hardware) else None
-        motors = _names(catalog, "motor", ps.motors, jc, (*loc, "motors"), add_problem)
-        drives = _names(
-            catalog, "harmonic_drive", ps.harmonic_drives, jc, (*loc, "harmonic_drives"),
-            add_problem,
-        )  # fmt: skip
-        at_ratio = tuple(
-            d
-            for d in drives
-            if any(math.isclose(catalog.harmonic_drive(d).ratio, r) for r in ratios)
-        )
+        motors = _names(catalog, "motor", ps.motors, jc, (*loc, "motors"), once)
+        drives = _names(catalog, "harmonic_drive", ps.harmonic_drives, jc, (*loc, "harmonic_drives"), once)  # fmt: skip
+        sold = [d for d in drives if any(math.isclose(catalog.harmonic_drive(d).ratio, r) for r in ratios)]  # fmt: skip
         if isinstance(ps.harmonic_drives, list):
-            for d in drives:
-                if d not in at_ratio:
-                    add_problem(
-                        (*loc, "harmonic_drives"),
+            for k, d in enumerate(ps.harmonic_drives):
+                if d in drives and d not in sold:
+                    once(
+                        (*loc, "harmonic_drives", k),
                         f"{d} has ratio {catalog.harmonic_drive(d).ratio:g}, not one of "
                         f"codesign.ratios ({', '.join(f'{r:g}' for r in ratios)})",
                     )
-        elif drives and not at_ratio:
-            add_problem(
+        elif drives and not sold:
+            once(
                 ("codesign", "ratios"),
                 f"no {jc}-class harmonic drive of the catalogue at ratios "
-                f"{', '.join(f'{r:g}' for r in ratios)} (joint {joint})",
+                f"{', '.join(f'{r:g}' for r in ratios)}",
             )
         pairs: tuple[tuple[str, tuple[str, ...]], ...] = ()
         if ps.amplifiers == "suited":
             every = catalog.names("amplifier")
             pairs = tuple(
-                (
-                    m,
-                    tuple(
-                        a
-                        for a in every
-                        if catalog.motor(m).kind in catalog.amplifier(a).motor_kinds
-                    ),
-                )
+                (m, tuple(a for a in every if catalog.motor(m).kind in catalog.amplifier(a).motor_kinds))
                 for m in motors
-            )
-            unpaired = [m for m, a in pairs if not a]
-            if unpaired:
-                add_problem(
-                    (*loc, "amplifiers"),
-                    f"no catalogue amplifier suits motor {unpaired[0]} of joint {joint} "
-                    f"(kind {catalog.motor(unpaired[0]).kind})",
-                )
+            )  # fmt: skip
+            for m, group in pairs:
+                if not group:
+                    once(
+                        (*loc, "amplifiers"),
+                        f"no catalogue amplifier suits motor {m} (kind {catalog.motor(m).kind})",
+                    )
             amps = tuple(sorted({a for _, group in pairs for a in group}))
-        elif ps.amplifiers == "study":
-            amps = (study_hw.amplifier.name,) if study_hw is not None else ()
         else:
-            amps = _names(
-                catalog, "amplifier", ps.amplifiers, jc, (*loc, "amplifiers"), add_problem
-            )
-        if ps.sensors == "study":
-            sensors: tuple[str, ...] = ()
-        else:
-            sensors = _names(catalog, "sensor", ps.sensors, jc, (*loc, "sensors"), add_problem)
-        out.append(JointCandidates(joint, jc, motors, at_ratio, amps, sensors, pairs))
+            amps = _names(catalog, "amplifier", ps.amplifiers, jc, (*loc, "amplifiers"), once)
+        out.append(JointCandidates(joint, jc, motors, tuple(sold), amps, pairs))
     return tuple(out)
 
 
@@ -255,7 +225,8 @@ def _names(
 
 
 def cycle_input(spec: StudySpec) -> dict[str, Any]:
-    """The study's standard cycle (``motion.cycle``) in SI, for the engine."""
+    """The study's standard cycle (``motion.cycle``) with its keys and units, the payload
+    the co-design's (``codesign.payload_kg``, default the cycle's)."""
     motion = spec.motion
     assert motion is not None and motion.cycle is not None
     c = motion.cycle
@@ -263,49 +234,43 @@ def cycle_input(spec: StudySpec) -> dict[str, Any]:
     payload = c.payload_kg if cd is None or cd.payload_kg is None else cd.payload_kg
     return {
         "kind": c.kind,
-        "start_m": tuple(c.start_m),
-        "direction": tuple(c.direction),
-        "payload_kg": payload,
-        "corner_radius_m": 1e-3 * c.corner_radius_mm,
+        "start_m": list(c.start_m),
+        "direction": list(c.direction),
+        "payload_kg": float(payload),
         "dwell_s": c.dwell_s,
+        "corner_radius_mm": c.corner_radius_mm,
         "ambient_c": c.ambient_c,
-        "joint_limits": motion.joint_limits,
     }
+
+
+def _union(groups: Iterable[Sequence[str]]) -> tuple[str, ...]:
+    return tuple(sorted({n for g in groups for n in g}))
 
 
 def engine_settings(
     cd: CodesignSpec, spec: StudySpec, candidates: Sequence[JointCandidates], settings_type: type
 ) -> Any:
-    """The engine's ``CodesignSettings`` from the study's section (joints 0-based).
-
-    The candidate parts go in as the settings' per-joint part lists where the engine
-    takes them (``candidates``: one mapping of kind to names per joint).
-    """
+    """The engine's ``CodesignSettings`` from the study's section: joints 0-based, the
+    candidate parts as the catalogue restriction (``motors``, ``harmonic_drives``,
+    ``amplifiers``: the union over the joints, one set as the section gives it)."""
     import dataclasses
 
     motion = spec.motion
-    n_grid = cd.n_grid if cd.n_grid is not None else (motion.n_grid if motion else 100)
-    payload = cycle_input(spec)["payload_kg"]
+    assert motion is not None and motion.cycle is not None
+    n_grid = cd.n_grid if cd.n_grid is not None else motion.n_grid
     kwargs: dict[str, Any] = {
         "joints": tuple(j - 1 for j in cd.joints),
         "ratios": tuple(float(r) for r in cd.ratios),
         "objective": cd.objective,
         "weights": tuple(float(w) for w in cd.weights),
-        "payload_kg": float(payload),
+        "payload_kg": cycle_input(spec)["payload_kg"],
         "n_grid": int(n_grid),
+        "motors": _union(c.motors for c in candidates),
+        "harmonic_drives": _union(c.harmonic_drives for c in candidates),
+        "amplifiers": _union(c.amplifiers for c in candidates),
+        "ambient_c": motion.cycle.ambient_c,
     }
     fields = {f.name for f in dataclasses.fields(settings_type)}
-    if "candidates" in fields:
-        kwargs["candidates"] = tuple(
-            {
-                "motor": c.motors,
-                "harmonic_drive": c.harmonic_drives,
-                "amplifier": c.amplifiers,
-                "sensor": c.sensors,
-                "amplifiers_for": dict(c.amplifiers_for),
-            }
-            for c in candidates
-        )
     return settings_type(**{k: v for k, v in kwargs.items() if k in fields})
 
 
@@ -390,7 +355,7 @@ def codesign_hardware(
     out = list(base_hardware)
     for joint, o in zip(joints, options, strict=True):
         base = base_hardware[joint - 1]
-        drive = cat.harmonic_drive(o.harmonic_drive)
+        drive = _drive(cat, o)
         if not math.isclose(drive.ratio, float(o.gear_ratio), rel_tol=1e-9):
             raise ModelError(
                 f"codesign: joint {joint}'s drive {drive.name} has ratio {drive.ratio:g}, "
@@ -404,6 +369,15 @@ def codesign_hardware(
             dac=base.dac,
         )
     return tuple(out)
+
+
+def _drive(catalog: Catalog, option: Any) -> Any:
+    """The option's harmonic drive: a catalogue entry, or the engine's drive of a size at
+    a ratio between two sold ones (``name@ratio``, :func:`design.codesign.drive_at_ratio`)."""
+    name = str(option.harmonic_drive)
+    if "@" in name and name not in catalog.parts["harmonic_drive"]:
+        return engine_module().drive_at_ratio(catalog, name.split("@")[0], float(option.gear_ratio))
+    return catalog.harmonic_drive(name)
 
 
 def _design_block(design: Any, joints: Sequence[int]) -> dict[str, Any]:

@@ -396,7 +396,7 @@ def _codesign_candidates(
         problems.add(("codesign", "mechanism"), f"mechanism {cd.mechanism!r} is disabled")
     if len(hardware) != len(spec.hardware.joints):
         return ()  # a joint's parts are already reported
-    return resolve_candidates(spec, hardware, load_catalog(), problems.add)
+    return resolve_candidates(spec, load_catalog(), problems.add)
 
 
 def uses_whole_arm(spec: StudySpec) -> bool:

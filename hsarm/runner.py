@@ -865,7 +865,7 @@ def _cycle_move(run: _Run, arm: hc.Arm, hardware: tuple[Any, ...]) -> Any:
     n_grid = run.spec.codesign.n_grid or motion.n_grid
     timing = standard_cycle(
         arm, c["start_m"], c["direction"], hardware=hardware, payload_kg=c["payload_kg"],
-        corner_radius=c["corner_radius_m"], dwell=c["dwell_s"], n_grid=n_grid,
+        corner_radius=1e-3 * c["corner_radius_mm"], dwell=c["dwell_s"], n_grid=n_grid,
         **_joint_limits(run, arm),
     )  # fmt: skip
     note = (

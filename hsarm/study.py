@@ -521,20 +521,20 @@ PartChoice = Literal["all"] | list[str]
 
 
 class CandidatePartsSpec(_Model):
-    """The catalogue parts the co-design may choose for one joint.
+    """The catalogue parts the co-design may choose from, one set for every co-designed
+    joint (the engine picks each joint's own from it; sensors and D/A stay the study's).
 
-    ``all``: every part of the kind the catalogue lists for the joint's class (base =
+    ``all``: every part of the kind the catalogue lists for the joints' classes (base =
     joints 1-3, forearm = 4, wrist = 5-6; ``Catalog.names(kind, joint_class)``), the
     harmonic drives only at the study's ``ratios``; ``suited``: every amplifier made for
-    the motor's kind; ``study``: the joint's part of the study's ``hardware``.
+    the kind of a candidate motor.
     """
 
     motors: PartChoice = "all"
     harmonic_drives: PartChoice = "all"
-    amplifiers: Literal["suited", "study"] | list[str] = "suited"
-    sensors: Literal["study"] | list[str] = "study"
+    amplifiers: Literal["suited"] | list[str] = "suited"
 
-    @field_validator("motors", "harmonic_drives", "amplifiers", "sensors")
+    @field_validator("motors", "harmonic_drives", "amplifiers")
     @classmethod
     def _nonempty(cls, v: Any) -> Any:
         if isinstance(v, list):
@@ -574,9 +574,9 @@ class CodesignSpec(_Model):
     n_grid: Annotated[int, Field(ge=10, le=2000)] | None = Field(
         default=None, description="time-optimal grid per leg; default motion.n_grid"
     )
-    parts: CandidatePartsSpec | list[CandidatePartsSpec] = Field(
+    parts: CandidatePartsSpec = Field(
         default_factory=CandidatePartsSpec,
-        description="candidate parts: one set for every joint, or one per entry of joints",
+        description="the candidate parts (catalogue names or filters) of the co-designed joints",
     )
     compare: Literal["sequential"] = Field(
         default="sequential",
@@ -594,18 +594,9 @@ class CodesignSpec(_Model):
             raise ValueError(f"joints: a joint listed twice in {self.joints}")
         if len(set(self.ratios)) != len(self.ratios):
             raise ValueError(f"ratios: a ratio listed twice in {[f'{r:g}' for r in self.ratios]}")
-        if isinstance(self.parts, list) and len(self.parts) != len(self.joints):
-            raise ValueError(
-                f"parts: expected one entry per joint ({len(self.joints)}) or one mapping "
-                f"for all, got {len(self.parts)}"
-            )
         if self.objective == "weighted" and sum(self.weights) <= 0:
             raise ValueError("weights: the weighted objective needs a positive weight")
         return self
-
-    def parts_of(self, i: int) -> CandidatePartsSpec:
-        """The candidate parts of the ``i``-th entry of :attr:`joints`."""
-        return self.parts[i] if isinstance(self.parts, list) else self.parts
 
 
 class ValidationSpec(_Model):

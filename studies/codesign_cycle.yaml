@@ -113,7 +113,7 @@ codesign:
   joints: [1, 2, 3]
   ratios: [50, 80, 100, 120, 160]
   objective: sustained_cycle_time
-  parts: {motors: all, harmonic_drives: all, amplifiers: suited, sensors: study}
+  parts: {motors: all, harmonic_drives: all, amplifiers: suited}
   compare: sequential
   validate_cycle: true
 

@@ -55,7 +55,10 @@ class CodesignSettings:
     weights: tuple[float, float] = (1.0, 0.0)
     payload_kg: float = 1.0
     n_grid: int = 100
-    candidates: tuple[Mapping[str, Any], ...] = ()
+    motors: tuple[str, ...] | None = None
+    harmonic_drives: tuple[str, ...] | None = None
+    amplifiers: tuple[str, ...] | None = None
+    ambient_c: float = 40.0
 
 
 @dataclass(frozen=True)
@@ -110,7 +113,7 @@ def _evaluate(
         timing = standard_cycle(
             apply_hardware(arm, hardware), cycle["start_m"], cycle["direction"],
             hardware=hardware, payload_kg=cycle["payload_kg"],
-            corner_radius=cycle["corner_radius_m"], n_grid=n_grid,
+            corner_radius=1e-3 * cycle["corner_radius_mm"], n_grid=n_grid,
         )  # fmt: skip
     except ModelError as exc:  # the hardware cannot move the cycle at all
         check = {"name": "cycle_traversable", "joint": None, "passed": False, "note": str(exc)}
@@ -128,14 +131,16 @@ def _evaluate(
 
 
 def _codesign(problem, arm, catalog, cycle, settings, *, base_hardware, map=map):
-    """Every part set of the first joint's candidates on all co-designed joints."""
-    cand = settings.candidates[0]
+    """Every part set of the settings' candidates on all co-designed joints (the stand-in
+    pairs every motor with every listed amplifier that suits its kind)."""
     params = {v.name: v.start for v in problem.variables}
     mass = float(problem.evaluate(problem.parameters(params))["objectives"]["moving_mass"])
     sets, hardware = [], []
-    for m in cand["motor"]:
-        for d in cand["harmonic_drive"]:
-            for a in cand["amplifiers_for"].get(m, cand["amplifier"]):
+    for m in settings.motors:
+        for d in settings.harmonic_drives:
+            for a in settings.amplifiers:
+                if catalog.motor(m).kind not in catalog.amplifier(a).motor_kinds:
+                    continue
                 ratio = catalog.harmonic_drive(d).ratio
                 options = tuple(JointOption(m, d, a, ratio) for _ in settings.joints)
                 hw = list(base_hardware)
@@ -225,12 +230,15 @@ def test_the_bundled_study_resolves_its_candidates_from_the_catalogue():
 
 def test_settings_map_the_section_to_the_engines_fields():
     spec, _ = parse_study(_small_text())
-    setup_like = glue.JointCandidates(2, "base", ("m",), ("d",), ("a",), ())
-    settings = glue.engine_settings(spec.codesign, spec, [setup_like, setup_like], CodesignSettings)
+    two = glue.JointCandidates(2, "base", ("m1",), ("d1",), ("a1",))
+    three = glue.JointCandidates(3, "base", ("m2", "m1"), ("d1",), ("a1",))
+    settings = glue.engine_settings(spec.codesign, spec, [two, three], CodesignSettings)
     assert settings.joints == (1, 2)  # 1-based in the study, 0-based in the engine
     assert settings.ratios == (80.0, 100.0) and settings.n_grid == 30
     assert settings.payload_kg == 1.0  # the cycle's payload by default
-    assert settings.candidates[0]["motor"] == ("m",)
+    assert settings.motors == ("m1", "m2") and settings.harmonic_drives == ("d1",)
+    cycle = glue.cycle_input(spec)
+    assert cycle["corner_radius_mm"] == 12.5 and cycle["start_m"] == [0.40, -0.1525, -0.10]
 
 
 @pytest.mark.parametrize(
@@ -245,8 +253,8 @@ def test_settings_map_the_section_to_the_engines_fields():
             r"codesign.weights: the weighted objective needs a positive weight",
         ),
         (
-            "codesign:\n  joints: [1, 2]\n  parts: [{motors: all}]\n",
-            r"codesign.parts: expected one entry per joint \(2\)",
+            "codesign:\n  parts: {motors: all, sensors: all}\n",
+            r"codesign.parts.sensors: unknown key",
         ),
         (
             "codesign:\n  ratios: [-5]\n",
