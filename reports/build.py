@@ -27,6 +27,7 @@ from .data import OutputFolder, ReportInputError, load_output
 from .doc import Doc
 from .doc import html as markup
 from .figures import style as figure_style
+from .sections_codesign import codesign_section
 from .sections_design import (
     decoupling_section,
     design_section,
@@ -55,6 +56,7 @@ SECTIONS: tuple[tuple[str, str], ...] = (
     ("power", "Power dissipation"),
     ("pareto", "Pareto fronts"),
     ("design", "The chosen design"),
+    ("codesign", "Drive-train co-design"),
     ("validation", "Validation"),
     ("diagnostics", "Solver diagnostics"),
     ("findings", "Findings beyond the source"),
@@ -71,6 +73,7 @@ _BUILDERS: tuple[Callable[..., None], ...] = (
     power_section,
     pareto_section,
     design_section,
+    codesign_section,
     validation_section,
     diagnostics_section,
     findings_section,

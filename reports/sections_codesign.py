@@ -1,0 +1,309 @@
+"""The drive-train co-design section: the sequential and the co-designed arm side by side,
+the joint speeds the cycle reaches, the candidates the choice weighed and the checks of
+the co-designed arm (summary.json ``codesign``, ``tables/codesign_*.csv``; docs/output.md).
+
+Reads the output folder only (no ``design`` import): every number is one the run wrote.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from .data import OutputFolder
+from .doc import Doc, html
+from .units import fmt
+
+__all__ = ["CHECK_NOTES", "codesign_section"]
+
+_DESIGNS = (("sequential", "sequential"), ("codesign", "co-designed"))
+
+#: How each check of the co-designed arm is computed and what it leaves out. The engine
+#: evaluates them on the planned cycle (the time-optimal trajectory + the sustained
+#: dwell, 1 ms samples); the closed-loop validation on the simulated moves.
+CHECK_NOTES: dict[str, str] = {
+    "motor_peak_torque": "largest motor torque |tau_m| (joint torque through the gear, "
+    "rotor and wave-generator inertia, drive friction) against the motor's peak torque; "
+    "leaves out torque ripple and the current loop's dynamics.",
+    "motor_rms_torque": "root-mean-square motor torque over the cycle with its dwell "
+    "against the continuous (stall) torque; leaves out the torque-speed derating above "
+    "the rated speed.",
+    "motor_max_speed": "largest motor speed (joint speed x ratio) against the motor's "
+    "maximum speed; leaves out the voltage limit, which amplifier_voltage covers.",
+    "drive_repeated_peak_torque": "largest output torque of the harmonic drive against "
+    "its repeated peak torque (catalogue); leaves out shock loads and the life rating.",
+    "drive_momentary_peak_torque": "the same largest output torque against the momentary "
+    "(emergency-stop) peak; leaves out a collision, which no cycle holds.",
+    "drive_average_torque": "the speed-weighted cube-mean output torque (the maker's "
+    "life formula's average) against the average-torque limit; leaves out the life in hours.",
+    "drive_max_input_speed": "largest input (motor) speed against the drive's maximum "
+    "input speed; leaves out the lubrication's temperature limit.",
+    "drive_average_input_speed": "mean input speed over the cycle against the average "
+    "input-speed limit; leaves out the duty of other cycles.",
+    "dac_command_torque": "largest motor torque against what the D/A span, the amplifier's "
+    "gain and peak current can command; leaves out the controller's feedback share, which "
+    "the closed loop's dac_saturation_time covers.",
+    "dac_saturation_time": "share of the simulated move the command sits at the D/A or "
+    "amplifier limit (closed loop) against the study's allowance; leaves out other moves.",
+    "amplifier_peak_current": "largest motor current (torque / Kt) against the amplifier's "
+    "peak current; leaves out the current loop's overshoot.",
+    "amplifier_voltage": "largest terminal voltage R i + Ke w against the amplifier's "
+    "output voltage; leaves out the winding inductance's L di/dt.",
+    "amplifier_continuous_current": "RMS current over the cycle against the amplifier's "
+    "continuous current; leaves out the amplifier's own thermal time constant.",
+    "amplifier_suits_motor": "whether the amplifier is made for the motor's kind (brushed, "
+    "brushless DC/AC); leaves out the feedback interface and the bus voltage class.",
+    "winding_temperature_rise": "periodic steady-state winding temperature rise of the "
+    "motor's two-body thermal model under the cycle's copper loss against the insulation's "
+    "allowance at the ambient; leaves out iron losses and the mounting's heat sinking.",
+}
+_DEFAULT_NOTE = "as the validation section defines it (the closed-loop verdict table)."
+
+
+def _design_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
+    seq, co = cd.get("sequential") or {}, cd.get("codesign") or {}
+    rows: list[list[Any]] = [
+        ["cycle time (time-optimal)", "s", seq.get("cycle_time_s"), co.get("cycle_time_s")],
+        ["sustained cycle time", "s", seq.get("sustained_cycle_time_s"), co.get("sustained_cycle_time_s")],
+        ["moving mass", "kg", seq.get("moving_mass_kg"), co.get("moving_mass_kg")],
+    ]  # fmt: skip
+    s_tr = {p["joint"]: p for p in seq.get("drive_trains") or []}
+    c_tr = {p["joint"]: p for p in co.get("drive_trains") or []}
+    for j in sorted(set(s_tr) | set(c_tr)):
+        a, b = s_tr.get(j, {}), c_tr.get(j, {})
+        for label, key, unit in (
+            ("motor", "motor", None),
+            ("harmonic drive", "harmonic_drive", None),
+            ("amplifier", "amplifier", None),
+            ("gear ratio", "gear_ratio", "-"),
+            ("cycle's peak joint speed", "peak_joint_speed_deg_s", "deg/s"),
+        ):
+            rows.append([f"joint {j}: {label}", unit or "", a.get(key), b.get(key)])
+    return rows
+
+
+def _speed_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
+    speeds = cd.get("joint_speeds") or {}
+    seq = {r["joint"]: r for r in speeds.get("sequential") or []}
+    co = {r["joint"]: r for r in speeds.get("codesign") or []}
+    commercial = cd.get("commercial_speeds_deg_s") or {}
+    fanuc = commercial.get("fanuc_lr_mate_200id") or [None] * 3
+    yaskawa = commercial.get("yaskawa_gp4") or [None] * 3
+    rows = []
+    for j in sorted(set(seq) | set(co)):
+        c = co.get(j, {})
+        rows.append([
+            j, (seq.get(j) or {}).get("peak_deg_s"), c.get("peak_deg_s"),
+            cd.get("speed_target_deg_s"), "yes" if c.get("reaches_target") else "no",
+            fanuc[j - 1], yaskawa[j - 1],
+        ])  # fmt: skip
+    return rows
+
+
+def _candidates_figure(out: OutputFolder, cd: Mapping[str, Any]) -> Figure | None:
+    name = (cd.get("tables") or {}).get("candidates")
+    if not name or not out.has_table(name):
+        return None
+    df = out.table(name, ("sustained_cycle_time_s", "moving_mass_kg"))
+    t = df["sustained_cycle_time_s"].astype(float)
+    m = df["moving_mass_kg"].astype(float)
+    finite = np.isfinite(t) & np.isfinite(m)
+    if not finite.any():
+        return None
+    ok = df["feasible"].astype(bool) if "feasible" in df else finite
+    fig = Figure(figsize=(6.6, 3.0), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    # many candidates share a moving mass (the parts ride on the base): jitter nothing,
+    # plot every point
+    ax.plot(
+        m[finite & ok], t[finite & ok], "o", color="#1f77b4", ms=3, label="candidate, checks pass"
+    )
+    bad = finite & ~ok
+    if bad.any():
+        ax.plot(m[bad], t[bad], "x", color="0.55", ms=3.5, label="candidate, a check fails")
+    for (key, label), marker, colour in zip(
+        _DESIGNS, ("s", "*"), ("#ff7f0e", "#2ca02c"), strict=True
+    ):
+        d = cd.get(key) or {}
+        if d.get("sustained_cycle_time_s") is not None and d.get("moving_mass_kg") is not None:
+            ax.plot(
+                d["moving_mass_kg"],
+                d["sustained_cycle_time_s"],
+                marker,
+                color=colour,
+                ms=11,
+                mec="k",
+                label=label,
+            )
+    ax.set_xlabel("moving mass [kg]")
+    ax.set_ylabel("sustained cycle time [s]")
+    ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def _worst(checks: Sequence[Mapping[str, Any]]) -> dict[str, Mapping[str, Any]]:
+    """Per check name, the row with the least margin (value / limit the largest)."""
+    out: dict[str, Mapping[str, Any]] = {}
+    for c in checks:
+        v, lim = c.get("value"), c.get("limit")
+        r = np.inf if v is None else (float(v) / float(lim) if lim else (0.0 if not v else np.inf))
+        prev = out.get(c["name"])
+        if prev is None or r > prev["_ratio"] or (not c.get("passed") and prev.get("passed")):
+            out[c["name"]] = {**c, "_ratio": r}
+    return out
+
+
+def _check_rows(cd: Mapping[str, Any], validation: Mapping[str, Any] | None) -> list[list[Any]]:
+    planned = _worst((cd.get("codesign") or {}).get("checks") or [])
+    closed = _worst((validation or {}).get("checks") or [])
+    rows = []
+    for name in [*planned, *(n for n in closed if n not in planned)]:
+        p, c = planned.get(name, {}), closed.get(name, {})
+        rows.append([
+            name,
+            p.get("joint"), p.get("value"), p.get("limit"),
+            ("pass" if p.get("passed") else "FAIL") if p else None,
+            c.get("joint"), c.get("value"), c.get("limit"),
+            ("pass" if c.get("passed") else "FAIL") if c else None,
+            p.get("unit") or c.get("unit"),
+            CHECK_NOTES.get(name, _DEFAULT_NOTE),
+        ])  # fmt: skip
+    return rows
+
+
+def codesign_section(doc: Doc, out: OutputFolder) -> None:
+    """Sequential against co-designed (summary.json ``codesign``), the joint speeds
+    against 400 deg/s and the commercial arms', the candidates, the checks."""
+    s = out.summary
+    sec = doc.section("codesign", "Drive-train co-design")
+    cd = s.get("codesign")
+    if not isinstance(cd, Mapping):
+        sec.note("The study has no drive-train co-design (summary.json has no codesign).")
+        return
+    cycle = cd.get("cycle") or {}
+    sec.p(
+        html(
+            "The gear ratios and the catalogue motor, harmonic drive and amplifier of joints "
+            "{joints} of the {mech} were chosen with its mechanism variables for the {obj} of "
+            "the standard cycle ({payload} kg at the tool, from {start} m across {dirn}; "
+            "summary.json codesign.cycle). Method: {method}. Of {n} candidate part sets, "
+            "{ev} were evaluated (the time-optimal cycle and its checks) and {pr} pruned by "
+            "their bound. The sequential design is the source's practice: the mechanism by "
+            "the study's objectives first, then the parts for it, then the cycle. Gain "
+            "(co-designed / sequential sustained cycle time): <b>{gain}</b>.",
+            joints=", ".join(str(j) for j in cd.get("joints") or []),
+            mech=cd.get("mechanism"),
+            obj=str(cd.get("objective", "")).replace("_", " "),
+            payload=fmt(cycle.get("payload_kg")),
+            start=fmt(cycle.get("start_m")) if not isinstance(cycle.get("start_m"), list)
+            else ", ".join(fmt(v) for v in cycle["start_m"]),
+            dirn=cycle.get("direction"),
+            method=cd.get("method"),
+            n=cd.get("n_candidates"),
+            ev=cd.get("n_evaluated"),
+            pr=cd.get("n_pruned"),
+            gain=fmt(cd.get("gain")),
+        )
+    )  # fmt: skip
+    sec.add(
+        doc.table(
+            [("quantity", None), ("unit", None), ("sequential", None), ("co-designed", None)],
+            _design_rows(cd),
+            "The sequential and the co-designed arm (summary.json codesign.sequential and "
+            ".codesign; tables/codesign_designs.csv). Cycle times from the time-optimal "
+            "program over the envelope of every drive train (TOPP-RA reachability) and the "
+            "least extra dwell that keeps every motor within its RMS torque and winding "
+            "temperature; the moving mass is the mechanism's links (the parts of joints 1-3 "
+            "sit on the base and turret and are not counted).",
+            numeric=[False, False, True, True],
+        )
+    )
+    speed = _speed_rows(cd)
+    if speed:
+        sec.add(
+            doc.table(
+                [
+                    ("joint", None),
+                    ("sequential peak", "deg/s"),
+                    ("co-designed peak", "deg/s"),
+                    ("target", "deg/s"),
+                    ("reaches it", None),
+                    ("Fanuc LR Mate 200iD", "deg/s"),
+                    ("Yaskawa GP4", "deg/s"),
+                ],
+                speed,
+                "The largest joint speed the cycle reaches (summary.json codesign.joint_speeds) "
+                "against the issue's 400 deg/s and the rated joint speeds of two commercial "
+                "small arms (issue 13's anchors). The cycle asks for what its 305 mm stroke "
+                "needs: a joint below the target may be held back by the cycle, not the drive.",
+            )
+        )
+    fig = _candidates_figure(out, cd)
+    if fig is None:
+        sec.note("No candidate designs were recorded (tables/codesign_candidates.csv is empty).")
+    else:
+        sec.add(
+            doc.figure(
+                fig,
+                html(
+                    "Every candidate the exact discrete choice evaluated: sustained cycle time "
+                    "against moving mass (tables/{t}, {n} designs; a candidate whose cycle "
+                    "cannot be moved or sustained is left out). The square is the sequential "
+                    "design, the star the co-designed one.",
+                    t=(cd.get("tables") or {}).get("candidates"),
+                    n=cd.get("n_designs_plotted"),
+                ),
+                alt="sustained cycle time against moving mass of the candidates",
+            )
+        )
+    loop = cd.get("closed_loop") or {}
+    if loop.get("validated"):
+        failed = loop.get("failed_checks") or []
+        verdict = (
+            html("every closed-loop check passed")
+            if loop.get("passed")
+            else html("closed-loop checks FAILED: {}", ", ".join(failed))
+        )
+        sec.p(
+            html(
+                "The co-designed arm is the one exported (arm.urdf, arm.mjcf) and validated in "
+                "closed loop (section Validation; moves added for it: {moves}): {verdict}.",
+                moves=", ".join(loop.get("moves") or []) or "none",
+                verdict=verdict,
+            )
+        )
+    else:
+        sec.note(
+            "The co-designed arm was not validated in closed loop (the study has no validation)."
+        )
+    rows = _check_rows(cd, s.get("validation"))
+    if rows:
+        sec.add(
+            doc.table(
+                [
+                    ("check", None),
+                    ("joint", None),
+                    ("planned cycle", None),
+                    ("limit", None),
+                    ("verdict", None),
+                    ("joint", None),
+                    ("closed loop", None),
+                    ("limit", None),
+                    ("verdict", None),
+                    ("unit", None),
+                    ("how computed; what it leaves out", None),
+                ],
+                rows,
+                "The checks of the co-designed arm, each at its worst joint: on the planned "
+                "cycle by the co-design engine (summary.json codesign.codesign.checks) and in "
+                "the closed-loop simulation of the validation (summary.json validation.checks). "
+                "A blank side did not compute that check.",
+                numeric=[False, True, True, True, False, True, True, True, False, False, False],
+                compact=True,
+            )
+        )
