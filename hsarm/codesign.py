@@ -25,6 +25,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 import hsarm_core as hc
@@ -42,12 +43,14 @@ __all__ = [
     "codesign_summary",
     "codesign_tables",
     "cycle_input",
+    "cycle_move",
     "engine_module",
     "engine_settings",
     "joint_class",
     "resolve_candidates",
     "run_codesign",
     "study_catalog",
+    "with_hold",
 ]
 
 #: Joint speed the issue asks of joints 1-3 where the cycle asks for it [deg/s].
@@ -369,6 +372,54 @@ def codesign_hardware(
             dac=base.dac,
         )
     return tuple(out)
+
+
+def with_hold(trajectory: Any, hold: float) -> Any:
+    """``trajectory`` followed by ``hold`` seconds at rest at its end point."""
+    from hsarm_core.trajectory import Trajectory
+
+    if not hold > 0:
+        return trajectory
+    c = np.asarray(trajectory.coefficients)
+    rest = np.zeros((1, *c.shape[1:]))
+    rest[0, 0, :] = trajectory.q_end
+    breaks = np.append(np.asarray(trajectory.breaks), trajectory.duration + hold)
+    return Trajectory(breaks, np.concatenate([c, rest]), trajectory.profile)
+
+
+def cycle_move(
+    spec: StudySpec, arm: hc.Arm, hardware: Sequence[JointHardware], limits: Mapping[str, Any]
+) -> Any:
+    """The standard cycle timed time-optimally on the co-designed arm
+    (:func:`hsarm_core.motion.standard_cycle`, its own grid checks) and followed by the
+    sustained cycle's extra dwell at the pick point
+    (:func:`hsarm_core.motion.sustained_cycle`): a validation move whose back-to-back
+    repetition is the sustained cycle. A cycle no dwell makes sustainable is validated
+    without one (and its thermal checks fail, as they should)."""
+    from hsarm_core.errors import HardwareLimitExceeded
+    from hsarm_core.motion import standard_cycle, sustained_cycle
+    from hsarm_core.validate import Move
+
+    motion, cd = spec.motion, spec.codesign
+    assert motion is not None and cd is not None
+    c = cycle_input(spec)
+    timing = standard_cycle(
+        arm, c["start_m"], c["direction"], hardware=tuple(hardware), payload_kg=c["payload_kg"],
+        corner_radius=1e-3 * c["corner_radius_mm"], dwell=c["dwell_s"],
+        n_grid=cd.n_grid or motion.n_grid, **limits,
+    )  # fmt: skip
+    try:
+        dwell = sustained_cycle(
+            timing.arm, timing.trajectory, tuple(hardware), dt=1e-3, ambient_c=c["ambient_c"]
+        ).dwell
+        extra = f" + {dwell:.3f} s sustained dwell at the pick point"
+    except HardwareLimitExceeded as exc:
+        dwell, extra = 0.0, f" (no dwell sustains it: {exc})"
+    note = (
+        f"the standard cycle on the co-designed arm, time-optimal with {c['payload_kg']:g} kg, "
+        f"{timing.cycle_time:.3f} s{extra}"
+    )
+    return Move("codesign_cycle", with_hold(timing.trajectory, dwell), note)
 
 
 def _drive(catalog: Catalog, option: Any) -> Any:

@@ -853,26 +853,11 @@ def _codesign(
 
 
 def _cycle_move(run: _Run, arm: hc.Arm, hardware: tuple[Any, ...]) -> Any:
-    """The standard cycle timed time-optimally on the co-designed arm: a validation move."""
-    from hsarm_core.motion import standard_cycle
-    from hsarm_core.validate import Move
+    """The standard cycle on the co-designed arm with its sustained dwell: a validation
+    move (:func:`hsarm.codesign.cycle_move`)."""
+    from .codesign import cycle_move
 
-    from .codesign import cycle_input
-
-    motion = run.spec.motion
-    assert motion is not None
-    c = cycle_input(run.spec)
-    n_grid = run.spec.codesign.n_grid or motion.n_grid
-    timing = standard_cycle(
-        arm, c["start_m"], c["direction"], hardware=hardware, payload_kg=c["payload_kg"],
-        corner_radius=1e-3 * c["corner_radius_mm"], dwell=c["dwell_s"], n_grid=n_grid,
-        **_joint_limits(run, arm),
-    )  # fmt: skip
-    note = (
-        f"the standard cycle on the co-designed arm, time-optimal with {c['payload_kg']:g} kg, "
-        f"{timing.cycle_time:.3f} s"
-    )
-    return Move("codesign_cycle", timing.trajectory, note)
+    return cycle_move(run.spec, arm, hardware, _joint_limits(run, arm))
 
 
 def _closed_loop_verdict(

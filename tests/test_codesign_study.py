@@ -418,3 +418,28 @@ def test_the_report_has_the_codesign_section(codesign_run):
     html = (out / "report.html").read_text()
     assert "Drive-train co-design" in html
     assert "codesign_candidates.csv" in html and "450" in html
+
+
+def test_the_cycle_move_holds_the_sustained_dwell_at_its_end():
+    from hsarm_core.trajectory import cubic
+
+    traj = cubic([0.0, 1.0], [0.5, -1.0], 0.4)
+    held = glue.with_hold(traj, 0.25)
+    assert held.duration == pytest.approx(0.65)
+    t = np.array([0.0, 0.2, 0.4, 0.5, 0.65])
+    q, qd, _ = held.evaluate(t)
+    q0, qd0, _ = traj.evaluate(t[:3])
+    np.testing.assert_allclose(q[:3], q0, atol=1e-12)
+    np.testing.assert_allclose(qd[:3], qd0, atol=1e-12)
+    np.testing.assert_allclose(q[3:], [[0.5, -1.0]] * 2, atol=1e-12)
+    np.testing.assert_allclose(qd[3:], 0.0, atol=1e-12)
+    assert glue.with_hold(traj, 0.0) is traj
+
+
+def test_the_validated_cycle_is_the_sustained_one(codesign_run):
+    _, out = codesign_run
+    s = json.loads((out / "summary.json").read_text())
+    (move,) = [m for m in s["validation"]["per_move"] if m["name"] == "codesign_cycle"]
+    sustained = s["motion"]["sustained_cycle_time_s"]
+    assert "sustained dwell at the pick point" in move["description"]
+    assert move["duration_s"] == pytest.approx(sustained, rel=1e-6)
