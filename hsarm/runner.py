@@ -802,9 +802,8 @@ def _codesign(
     name = cd.mechanism or selected
     problem = setup.problems[name]
     catalog = load_catalog()
-    total = 1
-    for c in setup.codesign:
-        total *= c.n_combinations
+    # the engine's map calls: about one bound per joint option, then batches of leaves
+    total = sum(c.n_combinations for c in setup.codesign)
     key = (
         problem.fingerprint(),
         hc.urdf_string(setup.arm),

@@ -443,3 +443,15 @@ def test_the_validated_cycle_is_the_sustained_one(codesign_run):
     sustained = s["motion"]["sustained_cycle_time_s"]
     assert "sustained dwell at the pick point" in move["description"]
     assert move["duration_s"] == pytest.approx(sustained, rel=1e-6)
+
+
+def test_a_resumed_run_reuses_the_codesign_and_ends_with_the_same_summary(
+    codesign_run, monkeypatch
+):
+    summary, out = codesign_run
+    calls = []
+    monkeypatch.setattr(glue, "engine_module", lambda: calls.append(1) or StandIn)
+    again = run_study(out / "study.yaml", out_dir=out, resume=True, quiet=True, report=False)
+    assert not calls  # the recorded result is reused, the engine not run again
+    assert again["codesign"] == summary["codesign"]
+    assert json.loads((out / "run.json").read_text())["cases_run"] == 0
