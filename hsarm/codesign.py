@@ -311,19 +311,27 @@ def run_codesign(
     base_hardware: Sequence[JointHardware],
     map_fn: Callable[..., Any],
     engine: Any = None,
+    parameters: Mapping[str, float] | None = None,
 ) -> tuple[Any, list[Any]]:
     """Run the engine (:func:`design.codesign.codesign`) for the study's section.
 
     Returns the engine's ``CodesignResult`` and the candidate designs its ``map`` calls
     returned (for the report's figure). ``engine``: a module with ``codesign`` and
-    ``CodesignSettings`` (default :mod:`design.codesign`).
+    ``CodesignSettings`` (default :mod:`design.codesign`). ``parameters``: the design
+    phase's optimum of the mechanism, the sequential design's (the engine solves the
+    problem itself when it is not given).
     """
+    import inspect
+
     if engine is None:
         engine = engine_module()
     cd = spec.codesign
     assert cd is not None
     settings = engine_settings(cd, spec, candidates, engine.CodesignSettings)
     capture = CapturingMap(map_fn)
+    extra = {}
+    if parameters is not None and "parameters" in inspect.signature(engine.codesign).parameters:
+        extra["parameters"] = dict(parameters)
     result = engine.codesign(
         problem,
         arm,
@@ -332,6 +340,7 @@ def run_codesign(
         settings,
         base_hardware=tuple(base_hardware),
         map=capture,
+        **extra,
     )
     return result, capture.designs
 

@@ -787,7 +787,7 @@ def _motion(
 
 
 def _codesign(
-    run: _Run, selected: str
+    run: _Run, results: dict[str, DesignResult], selected: str
 ) -> tuple[dict[str, Any], hc.Arm, tuple[Any, ...], tuple[Any, ...]]:
     """The ``codesign`` phase (:mod:`hsarm.codesign`): the engine through the executor,
     its tables, and the co-designed arm with its hardware (the arm validated and
@@ -801,6 +801,7 @@ def _codesign(
     assert cd is not None and spec.motion is not None
     name = cd.mechanism or selected
     problem = setup.problems[name]
+    optimum = results[name].parameters if results[name].success else None
     catalog = load_catalog()
     # the engine's map calls: about one bound per joint option, then batches of leaves
     total = sum(c.n_combinations for c in setup.codesign)
@@ -812,6 +813,7 @@ def _codesign(
         cd.model_dump(),
         spec.motion.model_dump(),
         [c.as_dict() for c in setup.codesign],
+        None if optimum is None else {k: float(v) for k, v in optimum.items()},
     )
     with run.progress.task(f"codesign {name}", total) as advance:
         result, designs = run.cached(
@@ -819,7 +821,7 @@ def _codesign(
             key,
             lambda: run_codesign(
                 spec, problem, setup.arm, catalog, setup.codesign, setup.hardware,
-                run.mapper("codesign:candidate", advance),
+                run.mapper("codesign:candidate", advance), parameters=optimum,
             ),
             label=name,
         )  # fmt: skip
@@ -1027,7 +1029,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
     codesign = None
     if run.setup.codesign:
         with run.phase("codesign"):
-            codesign, chosen, hardware, extra_moves = _codesign(run, selection.selected)
+            codesign, chosen, hardware, extra_moves = _codesign(run, results, selection.selected)
             hw_key = codesign["codesign"]["drive_trains"]
     _export(run, chosen)
     with run.phase("validate"):

@@ -130,10 +130,15 @@ def _evaluate(
     )  # fmt: skip
 
 
-def _codesign(problem, arm, catalog, cycle, settings, *, base_hardware, map=map):
+def _codesign(problem, arm, catalog, cycle, settings, *, base_hardware, map=map, parameters=None):
     """Every part set of the settings' candidates on all co-designed joints (the stand-in
     pairs every motor with every listed amplifier that suits its kind)."""
-    params = {v.name: v.start for v in problem.variables}
+    given = parameters or {v.name: v.start for v in problem.variables}
+    params = {v.name: float(given[v.name]) for v in problem.variables}
+    from design.handoff import design_to_arm
+
+    full = problem.mechanism_parameters(problem.parameters(params))
+    arm = design_to_arm(arm, problem.mechanism, full)
     mass = float(problem.evaluate(problem.parameters(params))["objectives"]["moving_mass"])
     sets, hardware = [], []
     for m in settings.motors:
@@ -339,6 +344,10 @@ def test_summary_holds_the_contract(codesign_run):
     )
     assert cd["gain"] <= 1.0  # the stand-in keeps the best of candidates holding the first
     assert cd["joints"] == [2, 3] and cd["mechanism"] == "five_bar"
+    # the sequential mechanism is the design phase's optimum, handed to the engine
+    optimum = s["mechanisms"]["five_bar"]["parameters"]
+    for k, v in cd["sequential"]["parameters"].items():
+        assert v == pytest.approx(optimum[k], rel=1e-12)
     assert cd["n_candidates"] == 4 == cd["n_designs_plotted"]
     assert [r["joint"] for r in cd["joint_speeds"]["codesign"]] == [2, 3]
     assert s["metadata"]["codesign"]["gain"]["unit"] == "-"
