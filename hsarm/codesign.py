@@ -285,10 +285,14 @@ def engine_module() -> Any:
     return codesign
 
 
+def _is_design(r: Any) -> bool:
+    return hasattr(r, "sustained_cycle_time_s") and hasattr(r, "moving_mass_kg")
+
+
 class CapturingMap:
     """A ``map`` that passes every call to the recording map and keeps the results that
-    are designs (they have ``sustained_cycle_time_s`` and ``moving_mass_kg``): the
-    candidates the report plots."""
+    are designs (they have ``sustained_cycle_time_s`` and ``moving_mass_kg``; a task may
+    return a batch of them): the candidates the report plots."""
 
     def __init__(self, inner: Callable[..., Any]):
         self.inner = inner
@@ -297,8 +301,10 @@ class CapturingMap:
     def __call__(self, fn: Callable[..., Any], *iterables: Any) -> list[Any]:
         results = list(self.inner(fn, *iterables))
         for r in results:
-            if hasattr(r, "sustained_cycle_time_s") and hasattr(r, "moving_mass_kg"):
+            if _is_design(r):
                 self.designs.append(r)
+            elif isinstance(r, (list, tuple)):
+                self.designs.extend(d for d in r if _is_design(d))
         return results
 
 
@@ -572,15 +578,17 @@ def codesign_tables(
             "cycle_time_s": _num(d.cycle_time_s),
             "sustained_cycle_time_s": _num(d.sustained_cycle_time_s),
             "moving_mass_kg": _num(d.moving_mass_kg),
-            "feasible": all(bool(c.get("passed", True)) for c in d.checks),
+            "feasible": bool(getattr(d, "passed", all(bool(c.get("passed")) for c in d.checks)))
+            and _num(d.sustained_cycle_time_s) is not None,
         }
         for j, o in zip(joints, d.options, strict=False):
             row[f"motor{j}"] = o.motor
             row[f"harmonic_drive{j}"] = o.harmonic_drive
             row[f"gear_ratio{j}"] = float(o.gear_ratio)
         cand.append(row)
+    columns = ["candidate", "cycle_time_s", "sustained_cycle_time_s", "moving_mass_kg", "feasible"]
     return {
         "codesign_designs.csv": pd.DataFrame(rows),
         "codesign_checks.csv": pd.DataFrame(checks),
-        "codesign_candidates.csv": pd.DataFrame(cand),
+        "codesign_candidates.csv": pd.DataFrame(cand, columns=None if cand else columns),
     }

@@ -109,6 +109,8 @@ def _candidates_figure(out: OutputFolder, cd: Mapping[str, Any]) -> Figure | Non
     if not name or not out.has_table(name):
         return None
     df = out.table(name, ("sustained_cycle_time_s", "moving_mass_kg"))
+    if df.empty:
+        return None
     t = df["sustained_cycle_time_s"].astype(float)
     m = df["moving_mass_kg"].astype(float)
     finite = np.isfinite(t) & np.isfinite(m)
