@@ -120,11 +120,10 @@ def _candidates_figure(out: OutputFolder, cd: Mapping[str, Any]) -> Figure | Non
     fig = Figure(figsize=(6.6, 3.0), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.subplots()
-    # many candidates share a moving mass (the parts ride on the base): jitter nothing,
-    # plot every point
-    ax.plot(
-        m[finite & ok], t[finite & ok], "o", color="#1f77b4", ms=3, label="candidate, checks pass"
-    )
+    # many candidates share a moving mass (the parts ride on the base): every point drawn
+    good = finite & ok
+    if good.any():
+        ax.plot(m[good], t[good], "o", color="#1f77b4", ms=3, label="candidate, checks pass")
     bad = finite & ~ok
     if bad.any():
         ax.plot(m[bad], t[bad], "x", color="0.55", ms=3.5, label="candidate, a check fails")
@@ -254,9 +253,11 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
                 fig,
                 html(
                     "Every candidate the exact discrete choice evaluated: sustained cycle time "
-                    "against moving mass (tables/{t}, {n} designs; a candidate whose cycle "
-                    "cannot be moved or sustained is left out). The square is the sequential "
-                    "design, the star the co-designed one.",
+                    "against moving mass (tables/{t}, {n} designs, timed on the engine's grid; "
+                    "a candidate whose cycle cannot be moved or sustained is left out). The "
+                    "square is the sequential design, the star the co-designed one, both "
+                    "re-timed with the limits checked between grid points (so a design may "
+                    "sit apart from its own grid point).",
                     t=(cd.get("tables") or {}).get("candidates"),
                     n=cd.get("n_designs_plotted"),
                 ),
