@@ -49,6 +49,14 @@ CHECK_NOTES: dict[str, str] = {
     "the closed loop's dac_saturation_time covers.",
     "dac_saturation_time": "share of the simulated move the command sits at the D/A or "
     "amplifier limit (closed loop) against the study's allowance; leaves out other moves.",
+    "amplifier_limit_time": "share of the simulated move the amplifier sits at its current "
+    "or voltage limit (closed loop) against the study's allowance; leaves out the "
+    "amplifier's thermal foldback.",
+    "iso9283_pose_accuracy": "ISO 9283 pose accuracy AP of the simulated repeated moves "
+    "against the study's limit (closed loop, the validation's noise sources); leaves out "
+    "the error sources the study does not switch on and link compliance.",
+    "iso9283_pose_repeatability": "ISO 9283 repeatability RP = l_bar + 3 S_l of the "
+    "simulated attained positions against the study's limit; leaves out thermal drift.",
     "amplifier_peak_current": "largest motor current (torque / Kt) against the amplifier's "
     "peak current; leaves out the current loop's overshoot.",
     "amplifier_voltage": "largest terminal voltage R i + Ke w against the amplifier's "
@@ -204,7 +212,7 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
             start=fmt(cycle.get("start_m")) if not isinstance(cycle.get("start_m"), list)
             else ", ".join(fmt(v) for v in cycle["start_m"]),
             dirn=cycle.get("direction"),
-            method=cd.get("method"),
+            method=str(cd.get("method") or "").rstrip("."),
             n=cd.get("n_candidates"),
             ev=cd.get("n_evaluated"),
             pr=cd.get("n_pruned"),
