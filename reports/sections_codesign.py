@@ -219,6 +219,23 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
             gain=fmt(cd.get("gain")),
         )
     )  # fmt: skip
+    binding = cd.get("binding") or []
+    if binding:
+        sec.warning(
+            html(
+                "No candidate part set passes every check; what binds, per joint "
+                "(summary.json codesign.binding): {}.",
+                "; ".join(
+                    f"joint {b.get('joint')}: {b.get('name')}"
+                    + (
+                        f" ({fmt(b.get('value'))} against {fmt(b.get('limit'))} {b.get('unit', '')})"
+                        if b.get("value") is not None
+                        else ""
+                    )
+                    for b in binding
+                ),
+            )
+        )
     sec.add(
         doc.table(
             [("quantity", None), ("unit", None), ("sequential", None), ("co-designed", None)],
