@@ -1,0 +1,1278 @@
+"""Co-design of the drive train with the mechanism for the standard cycle's sustained rate.
+
+Issue 13, items 1-3. Three pieces:
+
+* **One candidate** (:func:`evaluate_candidate`): a drive train per chosen joint
+  (:class:`JointOption`: motor, harmonic drive, amplifier, ratio) on one mechanism design,
+  timed time-optimally on the standard cycle [adept-cycle]_ by reachability (TOPP-RA
+  [pham2018]_, :func:`hsarm_core.motion.reachability.solve_reachability`, with the
+  envelope rows of :mod:`hsarm_core.motion.envelope`), then checked. What does not depend
+  on the drive train is computed once per mechanism (:class:`CandidateContext`): the
+  joint path ``q(s), q'(s), q''(s)`` of each leg and the inverse-dynamics terms
+  ``tau = a u + b x + c`` of the arm *without* reflected inertia ((2.2.2)). A drive train
+  changes only the diagonal ``N^2 J`` in actuator coordinates (docs/source.md §2.2), so
+  ``tau_act = P^T (a u + b x + c) + N^2 J (phi' u + phi'' x)`` exactly. The thermal trace
+  is sampled every 1 ms from the grid solution (constant ``s_ddot`` per segment, the terms
+  interpolated from 20 points per segment), the sustained cycle is the least extra dwell
+  at the pick point as :func:`hsarm_core.motion.sustained_cycle` defines it.
+* **The exact discrete choice** (:func:`select_parts`): branch-and-bound over the joints
+  (depth first, options sorted by their bound). The bound of a joint's option is the
+  time-optimal cycle time with only that joint's limits and those of the fixed joints:
+  more rows never shorten a time-optimal time (the feasible set shrinks), the joints' rows
+  are independent in actuator coordinates (joint k's rows hold only ``N_k^2 J_k``), and a
+  sustained cycle is never shorter than the cycle. So for any combination
+  ``T_sustained >= T >= max_j T_j(o_j)``, and the moving mass is a sum over joints; a
+  branch whose bound is not below the incumbent's objective cannot hold a better
+  combination and is dropped. What is dropped is exactly what the bound excludes, so the
+  result equals brute-force enumeration (``tests/test_codesign.py`` checks it).
+* **Co-design vs sequential** (:func:`codesign`): sequential = the source's practice: the
+  mechanism optimum of the design problem (the source's objectives), then the parts chosen
+  for it at the source's 1:100 ratio (``CodesignSettings.sequential_ratios``) by the same
+  exact selection, then the time-optimal cycle. Co-design: the exact selection over every
+  sold ratio gives the best few part sets; for each, the mechanism variables and the
+  ratios (continuous, :func:`drive_at_ratio`) are optimised together by SLSQP on the
+  cycle time with its gradient from the time-optimal program's multipliers (envelope
+  theorem, :func:`cycle_time_gradient`), subject to the design problem's constraints;
+  the ratios are rounded to the sold neighbours and the parts selected again exactly at
+  the new mechanism. Both designs are re-timed by
+  :func:`hsarm_core.motion.standard_cycle` (which checks the limits between grid points)
+  and :func:`hsarm_core.motion.sustained_cycle` for the reported numbers.
+
+Left out: the masses of drive-train parts are not added to the links' dynamics (as in the
+rest of the project, :func:`hsarm_core.hardware.apply_hardware` adds only the motor-side
+inertia); they are summed for the joints named in ``CodesignSettings.moving_mounts``
+(default none: the thesis arm's motors 1-3 sit on the base and the turret).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import heapq
+import itertools
+import math
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hsarm_core.arm import Arm
+from hsarm_core.dynamics import inverse_dynamics
+from hsarm_core.errors import HardwareLimitExceeded, ModelError
+from hsarm_core.hardware import HarmonicDrive, JointHardware
+from hsarm_core.motion.constraints import GridTerms, Linearisation
+from hsarm_core.motion.cycle import (
+    STANDARD_CORNER_RADIUS,
+    standard_cycle,
+    standard_cycle_path,
+)
+from hsarm_core.motion.envelope import envelope_constraints
+from hsarm_core.motion.path import sample_path
+from hsarm_core.motion.reachability import Unreachable, solve_reachability
+from hsarm_core.motion.thermal import sustained_cycle, thermal_cycle
+from hsarm_core.validate.reference import DEFAULT_MAX_WINDING_C
+
+__all__ = [
+    "CandidateContext",
+    "CodesignResult",
+    "CodesignSettings",
+    "CycleSpec",
+    "DrivetrainDesign",
+    "JointOption",
+    "SelectionStats",
+    "codesign",
+    "cycle_time_gradient",
+    "drive_at_ratio",
+    "evaluate_candidate",
+    "joint_options",
+    "select_parts",
+    "sold_ratios",
+    "verify_design",
+]
+
+#: Sample period of the thermal trace [s] (as the study's motion phase).
+TRACE_PERIOD = 1e-3
+#: Points per grid segment the dynamics terms are tabulated at for the trace.
+TRACE_DENSITY = 20
+#: Relative change of the cycle time at which the voltage linearisation stops.
+LINEARISATION_RTOL = 1e-4
+MAX_ROUNDS = 8
+#: Relative slack under which a row counts as active for the multipliers.
+ACTIVE_TOL = 1e-6
+
+
+# --------------------------------------------------------------------------- data
+
+
+@dataclass(frozen=True)
+class JointOption:
+    """One joint's drive train: catalogue names and the drive's ratio."""
+
+    motor: str
+    harmonic_drive: str
+    amplifier: str
+    gear_ratio: float
+    sensor: str | None = None
+
+
+@dataclass(frozen=True)
+class CodesignSettings:
+    """What is chosen and for what.
+
+    Parameters
+    ----------
+    joints : tuple of int
+        0-based joints whose drive train is chosen; the others keep ``base_hardware``.
+    ratios : tuple of float
+        Sold ratios allowed.
+    objective : {'sustained_cycle_time', 'moving_mass', 'weighted'}
+    weights : (float, float)
+        (time [1/s], mass [1/kg]) of 'weighted'.
+    payload_kg : float
+    n_grid : int
+        Grid points per leg.
+    motors, harmonic_drives, amplifiers : tuple of str or None
+        Restrict the catalogue (None: every part of the kind).
+    sequential_ratios : tuple of float
+        Ratios of the sequential design's part selection (the source's 1:100).
+    moving_mounts : tuple of int
+        Joints whose drive train rides on a moving link: its mass joins the moving mass.
+    n_outer : int
+        Part sets of the discrete choice the continuous co-design starts from.
+    max_iter : int
+        SLSQP iterations of the continuous co-design.
+    ambient_c : float
+    batch : int
+        Leaves evaluated per ``map`` call in :func:`select_parts`.
+    """
+
+    joints: tuple[int, ...] = (0, 1, 2)
+    ratios: tuple[float, ...] = (50, 80, 100, 120, 160)
+    objective: str = "sustained_cycle_time"
+    weights: tuple[float, float] = (1.0, 0.0)
+    payload_kg: float = 1.0
+    n_grid: int = 100
+    motors: tuple[str, ...] | None = None
+    harmonic_drives: tuple[str, ...] | None = None
+    amplifiers: tuple[str, ...] | None = None
+    sequential_ratios: tuple[float, ...] = (100,)
+    moving_mounts: tuple[int, ...] = ()
+    n_outer: int = 2
+    max_iter: int = 15
+    ambient_c: float = 40.0
+    batch: int = 64
+
+    def __post_init__(self) -> None:
+        if self.objective not in ("sustained_cycle_time", "moving_mass", "weighted"):
+            raise ModelError(
+                "objective: expected 'sustained_cycle_time', 'moving_mass' or 'weighted', "
+                f"got {self.objective!r}"
+            )
+        if not self.joints:
+            raise ModelError("joints: expected at least one joint to choose")
+
+
+@dataclass(frozen=True)
+class CycleSpec:
+    """The standard cycle [adept-cycle]_ placed in the workspace (as the study's
+    ``motion.cycle``): pick point [m], direction across, payload [kg], dwell [s], corner
+    radius [m], ambient [C]."""
+
+    start: tuple[float, float, float] = (0.40, -0.1525, -0.10)
+    direction: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    payload_kg: float = 1.0
+    dwell: float = 0.0
+    corner_radius: float = STANDARD_CORNER_RADIUS
+    ambient_c: float = 40.0
+
+    @classmethod
+    def from_any(cls, cycle: Any) -> CycleSpec:
+        """From a CycleSpec, None (the default placement) or a mapping with the study's
+        keys (``start_m``, ``direction``, ``payload_kg``, ``dwell_s``,
+        ``corner_radius_mm``, ``ambient_c``)."""
+        if isinstance(cycle, CycleSpec):
+            return cycle
+        if cycle is None:
+            return cls()
+        if hasattr(cycle, "model_dump"):
+            cycle = cycle.model_dump()
+        if not isinstance(cycle, Mapping):
+            raise ModelError(f"cycle: expected a mapping or CycleSpec, got {type(cycle).__name__}")
+        d = cls()
+        return cls(
+            start=tuple(float(v) for v in cycle.get("start_m", d.start)),
+            direction=tuple(float(v) for v in cycle.get("direction", d.direction)),
+            payload_kg=float(cycle.get("payload_kg", d.payload_kg)),
+            dwell=float(cycle.get("dwell_s", d.dwell)),
+            corner_radius=1e-3 * float(cycle.get("corner_radius_mm", 1e3 * d.corner_radius)),
+            ambient_c=float(cycle.get("ambient_c", d.ambient_c)),
+        )
+
+    def to_summary(self) -> dict[str, Any]:
+        return {
+            "kind": "standard",
+            "start_m": list(self.start),
+            "direction": list(self.direction),
+            "payload_kg": self.payload_kg,
+            "dwell_s": self.dwell,
+            "corner_radius_mm": 1e3 * self.corner_radius,
+            "ambient_c": self.ambient_c,
+        }
+
+
+@dataclass(frozen=True)
+class DrivetrainDesign:
+    """One evaluated design: mechanism parameters, parts, timing, checks."""
+
+    parameters: Mapping[str, float]
+    options: tuple[JointOption, ...]
+    cycle_time_s: float
+    sustained_cycle_time_s: float
+    moving_mass_kg: float
+    peak_joint_speed_deg_s: tuple[float, ...]
+    checks: tuple[Mapping[str, Any], ...]
+    limiting: tuple[str, ...]
+    joints: tuple[int, ...] = ()
+    method: str = "grid"
+
+    @property
+    def passed(self) -> bool:
+        return all(c["passed"] for c in self.checks) and math.isfinite(
+            self.sustained_cycle_time_s
+        )
+
+    @property
+    def failed(self) -> tuple[Mapping[str, Any], ...]:
+        return tuple(c for c in self.checks if not c["passed"])
+
+    def summary(self) -> dict[str, Any]:
+        def f(v: float) -> float | None:
+            return float(v) if math.isfinite(v) else None
+
+        return {
+            "cycle_time_s": f(self.cycle_time_s),
+            "sustained_cycle_time_s": f(self.sustained_cycle_time_s),
+            "moving_mass_kg": f(self.moving_mass_kg),
+            "parts": [
+                {"joint": j + 1, **dataclasses.asdict(o)} for j, o in zip(self.joints, self.options)
+            ],
+            "gear_ratios": [float(o.gear_ratio) for o in self.options],
+            "peak_joint_speed_deg_s": [float(v) for v in self.peak_joint_speed_deg_s],
+            "passed": self.passed,
+            "limiting": list(self.limiting),
+            "parameters": {k: float(v) for k, v in self.parameters.items()},
+            "checks": [_json_check(c) for c in self.checks],
+            "timing": self.method,
+        }
+
+
+def _json_check(c: Mapping[str, Any]) -> dict[str, Any]:
+    out = dict(c)
+    for k in ("value", "limit"):
+        v = float(out[k])
+        out[k] = v if math.isfinite(v) else None
+    return out
+
+
+@dataclass(frozen=True)
+class SelectionStats:
+    """How the discrete choice went."""
+
+    method: str
+    n_candidates: int
+    n_evaluated: int
+    n_pruned: int
+    options_per_joint: tuple[int, ...]
+    binding: tuple[Mapping[str, Any], ...] = ()
+    ranked: tuple[tuple[float, tuple[JointOption, ...]], ...] = ()
+
+
+@dataclass(frozen=True)
+class CodesignResult:
+    """Sequential against co-designed, with how the choice was made."""
+
+    cycle: Mapping[str, Any]
+    sequential: DrivetrainDesign
+    codesign: DrivetrainDesign
+    gain: float
+    method: str
+    n_candidates: int
+    n_evaluated: int
+    n_pruned: int
+    binding: tuple[Mapping[str, Any], ...] = ()
+
+    def to_summary(self) -> dict[str, Any]:
+        """summary.json's ``codesign`` block (issue 13's contract, plus extra keys)."""
+        return {
+            "cycle": dict(self.cycle),
+            "sequential": self.sequential.summary(),
+            "codesign": self.codesign.summary(),
+            "gain": float(self.gain) if math.isfinite(self.gain) else None,
+            "method": self.method,
+            "n_candidates": int(self.n_candidates),
+            "n_evaluated": int(self.n_evaluated),
+            "n_pruned": int(self.n_pruned),
+            "binding": [_json_check(b) if "value" in b else dict(b) for b in self.binding],
+        }
+
+
+# --------------------------------------------------------------------------- ratios
+
+
+def _drive_group(drive: HarmonicDrive) -> tuple[Any, ...]:
+    """Drives of one size and series: the same wave generator, mass and stiffness steps."""
+    return (drive.series, round(drive.wave_generator_inertia, 12), drive.mass)
+
+
+def sold_ratios(catalog: Any, drive_name: str) -> dict[float, str]:
+    """The ratios the size and series of ``drive_name`` are sold in, ratio -> name."""
+    d = catalog.harmonic_drive(drive_name)
+    g = _drive_group(d)
+    return {
+        float(o.ratio): n
+        for n, o in sorted(catalog.parts["harmonic_drive"].items())
+        if _drive_group(o) == g
+    }
+
+
+_INTERPOLATED = (
+    "rated_torque",
+    "average_torque_limit",
+    "repeated_peak_torque",
+    "momentary_peak_torque",
+    "max_input_speed",
+    "average_input_speed_limit",
+    "stiffness_k1",
+    "stiffness_k2",
+    "stiffness_k3",
+    "hysteresis_loss",
+    "lost_motion",
+    "rated_efficiency",
+    "no_load_running_torque",
+)
+
+
+def drive_at_ratio(catalog: Any, drive_name: str, ratio: float) -> HarmonicDrive:
+    """The drive of ``drive_name``'s size at a continuous ``ratio`` (the relaxation).
+
+    Every rating (:data:`_INTERPOLATED`: torques, input speeds, stiffnesses, efficiency,
+    no-load torque) is interpolated linearly in the ratio between the two sold ratios
+    that bracket it; the wave generator's inertia and the mass are one per size. At a
+    sold ratio it is that catalogue entry's values. Outside the sold range: ModelError.
+    """
+    table = sold_ratios(catalog, drive_name)
+    rs = np.array(sorted(table))
+    r = float(ratio)
+    if r < rs[0] - 1e-9 or r > rs[-1] + 1e-9:
+        raise ModelError(
+            f"ratio: {r:g} is outside the sold range {rs[0]:g}..{rs[-1]:g} of {drive_name}"
+        )
+    r = float(np.clip(r, rs[0], rs[-1]))
+    k = int(np.clip(np.searchsorted(rs, r), 1, max(rs.size - 1, 1)))
+    if rs.size == 1:
+        return catalog.harmonic_drive(table[rs[0]])
+    lo, hi = catalog.harmonic_drive(table[rs[k - 1]]), catalog.harmonic_drive(table[rs[k]])
+    w = (r - rs[k - 1]) / (rs[k] - rs[k - 1])
+    if w <= 0.0:
+        return lo
+    if w >= 1.0:
+        return hi
+    values = {f: (1 - w) * getattr(lo, f) + w * getattr(hi, f) for f in _INTERPOLATED}
+    # keep the schema's orders exact after interpolation
+    values["break_torque_t1"] = lo.break_torque_t1
+    values["break_torque_t2"] = lo.break_torque_t2
+    return dataclasses.replace(lo, name=f"{lo.name}@{r:g}", ratio=r, **values)
+
+
+# --------------------------------------------------------------------------- options
+
+
+def _suits(motor: Any, amp: Any) -> bool:
+    """The amplifier drives this kind of motor and can deliver its continuous current."""
+    return motor.kind in amp.motor_kinds and amp.peak_current >= motor.continuous_current
+
+
+def joint_options(catalog: Any, settings: CodesignSettings, ratios: Iterable[float] | None = None) -> list[JointOption]:
+    """Every compatible motor x harmonic drive x amplifier at the allowed ratios."""
+    allowed = tuple(float(r) for r in (settings.ratios if ratios is None else ratios))
+    motors = settings.motors or tuple(sorted(catalog.parts["motor"]))
+    drives = settings.harmonic_drives or tuple(sorted(catalog.parts["harmonic_drive"]))
+    amps = settings.amplifiers or tuple(sorted(catalog.parts["amplifier"]))
+    out = []
+    for m in motors:
+        mo = catalog.motor(m)
+        for a in amps:
+            if not _suits(mo, catalog.amplifier(a)):
+                continue
+            for d in drives:
+                r = float(catalog.harmonic_drive(d).ratio)
+                if any(abs(r - x) < 1e-9 for x in allowed):
+                    out.append(JointOption(m, d, a, r))
+    return out
+
+
+# --------------------------------------------------------------------------- context
+
+
+@dataclass(frozen=True, eq=False)
+class _Leg:
+    s: np.ndarray
+    delta: np.ndarray
+    path: Any  # PathSamples on the grid
+    a: np.ndarray  # actuator-space terms without reflected inertia, (M, n)
+    b: np.ndarray
+    c: np.ndarray
+    fine_s: np.ndarray
+    fine: tuple[np.ndarray, ...]  # a, b, c, dphi, ddphi at fine_s, actuator space
+
+
+@dataclass(frozen=True, eq=False)
+class CandidateContext:
+    """What one mechanism design on one cycle shares across drive trains.
+
+    Build with :meth:`build`. Holds the base arm carrying the payload, each leg's grid
+    samples and actuator-space dynamics terms without reflected inertia, the hold torques,
+    the catalogue and the fixed joints' hardware.
+    """
+
+    arm: Arm
+    carried: Arm
+    cycle: CycleSpec
+    catalog: Any
+    settings: CodesignSettings
+    base_hardware: tuple[JointHardware, ...]
+    legs: tuple[_Leg, ...]
+    P: np.ndarray
+    P_inv: np.ndarray
+    hold_pick: np.ndarray
+    hold_place: np.ndarray
+    parameters: Mapping[str, float] = field(default_factory=dict)
+    moving_mass_kg: float = 0.0
+
+    @classmethod
+    def build(
+        cls,
+        arm: Arm,
+        cycle: Any,
+        catalog: Any,
+        settings: CodesignSettings,
+        base_hardware: Sequence[JointHardware],
+        *,
+        parameters: Mapping[str, float] | None = None,
+        moving_mass_kg: float = 0.0,
+        geometry: Any = None,
+    ) -> CandidateContext:
+        """Precompute the cycle's path and dynamics terms for ``arm`` (a built design).
+
+        ``geometry`` (a :class:`hsarm_core.motion.CyclePath`) can be passed when only the
+        masses changed (the path depends on the kinematics alone).
+        """
+        spec = CycleSpec.from_any(cycle)
+        hw = tuple(base_hardware)
+        if len(hw) != arm.n_joints:
+            raise ModelError(f"base_hardware: expected {arm.n_joints} JointHardware, got {len(hw)}")
+        if any(not 0 <= j < arm.n_joints for j in settings.joints):
+            raise ModelError(f"joints: expected 0-based joints below {arm.n_joints}")
+        payload = settings.payload_kg
+        geo = geometry or standard_cycle_path(
+            arm, spec.start, spec.direction, spec.corner_radius
+        )
+        carried = arm.with_payload(payload) if payload > 0 else arm
+        bare = carried.replace(
+            joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
+        )
+        P = np.asarray(carried.actuator_matrix, dtype=float)
+        n_grid = int(settings.n_grid)
+        s = np.linspace(0.0, 1.0, n_grid)
+        fine_s = np.linspace(0.0, 1.0, (n_grid - 1) * TRACE_DENSITY + 1)
+        legs = []
+        for path in geo.paths:
+            both = np.concatenate([s, fine_s])
+            samples = sample_path(bare, path, both)
+            a, b, c = _terms(bare, samples)
+            a, b, c = a @ P, b @ P, c @ P
+            m = s.size
+            grid = type(samples)(*(getattr(samples, f)[:m] for f in samples.__slots__))
+            fine = (a[m:], b[m:], c[m:], samples.dphi[m:], samples.ddphi[m:])
+            legs.append(_Leg(s, np.diff(s), grid, a[:m], b[:m], c[:m], fine_s, fine))
+        return cls(
+            arm=arm,
+            carried=carried,
+            cycle=spec,
+            catalog=catalog,
+            settings=settings,
+            base_hardware=hw,
+            legs=tuple(legs),
+            P=P,
+            P_inv=np.linalg.inv(P),
+            hold_pick=legs[0].c[0].copy(),
+            hold_place=legs[-1].c[0].copy() if len(legs) > 1 else legs[0].c[-1].copy(),
+            parameters=dict(parameters or {}),
+            moving_mass_kg=float(moving_mass_kg),
+        )
+
+    def hardware(self, options: Sequence[JointOption], drives: Sequence[HarmonicDrive] | None = None) -> tuple[JointHardware, ...]:
+        """The arm's hardware with ``options`` on the chosen joints (``drives`` overrides
+        the drives, e.g. at a continuous ratio)."""
+        hw = list(self.base_hardware)
+        cat = self.catalog
+        for k, (j, o) in enumerate(zip(self.settings.joints, options)):
+            base = hw[j]
+            drive = drives[k] if drives is not None else cat.harmonic_drive(o.harmonic_drive)
+            hw[j] = JointHardware(
+                motor=cat.motor(o.motor),
+                drive=drive,
+                sensor=cat.sensor(o.sensor) if o.sensor else base.sensor,
+                amplifier=cat.amplifier(o.amplifier),
+                dac=base.dac,
+            )
+        return tuple(hw)
+
+
+def _terms(arm: Arm, p: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``tau = a u + b x + c`` (DH joint torques) by one batched Newton-Euler call (2.2.2)."""
+    m = p.size
+    zero = np.zeros_like(p.q)
+    tau = inverse_dynamics(
+        arm,
+        np.concatenate([p.q, p.q, p.q]),
+        np.concatenate([zero, p.dq, zero]),
+        np.concatenate([p.dq, p.ddq, zero]),
+    )
+    g = tau[2 * m :]
+    return tau[:m] - g, tau[m : 2 * m] - g, g
+
+
+# --------------------------------------------------------------------------- timing
+
+
+@dataclass(frozen=True, eq=False)
+class _LegTiming:
+    x: np.ndarray
+    u: np.ndarray
+    duration: float
+    alpha: np.ndarray
+    beta: np.ndarray
+    gamma: np.ndarray
+    lim: np.ndarray
+    labels: tuple[str, ...]
+
+
+def _leg_rows(
+    ctx: CandidateContext,
+    leg: _Leg,
+    hw: tuple[JointHardware, ...],
+    lin: Linearisation | None,
+    keep: np.ndarray | None,
+    terms: tuple[np.ndarray, ...] | None = None,
+) -> tuple[list[Any], np.ndarray]:
+    """The envelope rows of ``hw`` at the leg's grid points; ``keep`` (bool per joint)
+    keeps only those joints' rows. Returns the Rows and the speed cap."""
+    D = np.array([h.reflected_inertia for h in hw])
+    a, b, c = terms if terms is not None else (leg.a, leg.b, leg.c)
+    p = leg.path
+    # back to joint coordinates, as GridTerms holds them (P^T tau = tau_act)
+    ta = (a + D * p.dphi) @ ctx.P_inv
+    tb = (b + D * p.ddphi) @ ctx.P_inv
+    tc = c @ ctx.P_inv
+    grid = GridTerms(p, ta, tb, tc, ctx.P)
+    rows = []
+    cap = np.full(leg.s.size, np.inf)
+    for con in envelope_constraints(hw):
+        if con.needs_linearisation and lin is None:
+            continue
+        r = con.rows(grid, lin)
+        if keep is not None:
+            sel = keep[r.joint]
+            r = dataclasses.replace(
+                r,
+                alpha=r.alpha[:, sel],
+                beta=r.beta[:, sel],
+                fixed=r.fixed[:, sel],
+                limit=r.limit[:, sel],
+                joint=r.joint[sel],
+            )
+        if con.speed_only and r.joint.size:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                xb = np.where(r.beta > 0, (r.fixed + r.limit) / np.where(r.beta > 0, r.beta, 1), np.inf)
+            cap = np.minimum(cap, xb.min(axis=1))
+        if r.joint.size:
+            rows.append(r)
+    return rows, cap
+
+
+def _segment(rows: Sequence[Any], delta: np.ndarray) -> tuple[np.ndarray, ...]:
+    al = np.concatenate([r.alpha for r in rows], axis=1)
+    be = np.concatenate([r.beta for r in rows], axis=1)
+    fx = np.concatenate([r.fixed for r in rows], axis=1)
+    lm = np.concatenate([r.limit for r in rows], axis=1)
+    lim = np.concatenate([lm[:-1], lm[1:]], axis=1)
+    alpha = np.concatenate([al[:-1], al[1:] + 2.0 * delta[:, None] * be[1:]], axis=1)
+    beta = np.concatenate([be[:-1], be[1:]], axis=1)
+    gamma = np.concatenate([fx[:-1], fx[1:]], axis=1) + lim
+    return alpha, beta, gamma, lim
+
+
+def _time_leg(
+    ctx: CandidateContext,
+    leg: _Leg,
+    hw: tuple[JointHardware, ...],
+    keep: np.ndarray | None = None,
+    terms: tuple[np.ndarray, ...] | None = None,
+) -> _LegTiming:
+    """Time-optimal rest-to-rest timing of one leg on its grid (reachability, [pham2018]_),
+    the voltage rows re-linearised at the last solution until the time settles."""
+    fixed, cap = _leg_rows(ctx, leg, hw, None, keep, terms)
+    x_ref = cap.copy()
+    prev_T = math.inf
+    for _ in range(MAX_ROUNDS):
+        lin = Linearisation(x_ref, cap)
+        rows, _ = _leg_rows(ctx, leg, hw, lin, keep, terms)
+        alpha, beta, gamma, lim = _segment(rows, leg.delta)
+        cap_end = float(cap[-1]) if math.isfinite(cap[-1]) else 1e300
+        sol = solve_reachability(alpha, beta, gamma, leg.delta, 0.0, 0.0, cap_end)
+        sq = np.sqrt(np.maximum(sol.x, 0.0))
+        den = sq[:-1] + sq[1:]
+        if np.any(den <= 0):
+            raise Unreachable(int(np.argmax(den <= 0)), "the limits stop the motion")
+        T = float(np.sum(2.0 * leg.delta / den))
+        if abs(prev_T - T) <= LINEARISATION_RTOL * T:
+            break
+        prev_T = T
+        x_ref = sol.x
+    labels = sum((r.labels for r in rows), ())
+    return _LegTiming(sol.x, sol.u, T, alpha, beta, gamma, lim, labels + labels)
+
+
+# --------------------------------------------------------------------------- trace
+
+
+@dataclass(frozen=True, eq=False)
+class _Trace:
+    tau_m: np.ndarray  # motor torque (M, n)
+    drive: np.ndarray  # drive output torque
+    w: np.ndarray  # motor speed
+    current: np.ndarray
+    voltage: np.ndarray
+    qd: np.ndarray  # actuator speeds
+    hold: np.ndarray  # motor torque holding the pick point
+    duration: float
+
+
+def _sample_leg(leg: _Leg, t: _LegTiming, dt: float, t0: float) -> tuple[np.ndarray, ...]:
+    """The leg's actuator-space terms and s_dot, s_ddot at the samples in [t0, t0 + T)."""
+    sq = np.sqrt(np.maximum(t.x, 0.0))
+    times = np.concatenate([[0.0], np.cumsum(2.0 * leg.delta / (sq[:-1] + sq[1:]))])
+    k0 = math.ceil(t0 / dt - 1e-9)
+    k1 = math.ceil((t0 + times[-1]) / dt - 1e-9)
+    tt = dt * np.arange(k0, k1) - t0
+    i = np.clip(np.searchsorted(times, tt, side="right") - 1, 0, leg.delta.size - 1)
+    tau = tt - times[i]
+    u = t.u[i]
+    sd = sq[i] + u * tau
+    s = np.clip(leg.s[i] + sq[i] * tau + 0.5 * u * tau**2, 0.0, 1.0)
+    # linear interpolation of the fine tables
+    f = s * (leg.fine_s.size - 1)
+    k = np.clip(f.astype(int), 0, leg.fine_s.size - 2)
+    wt = (f - k)[:, None]
+    a, b, c, dphi, ddphi = ((1 - wt) * F[k] + wt * F[k + 1] for F in leg.fine)
+    return a, b, c, dphi, ddphi, u, sd
+
+
+def _trace(ctx: CandidateContext, timings: Sequence[_LegTiming], hw: tuple[JointHardware, ...], dt: float = TRACE_PERIOD) -> _Trace:
+    """Motor torque, drive torque, speed, current and voltage over the cycle (moves and
+    the cycle's dwells), every ``dt``; as :func:`hsarm_core.motion.motor_torque_trace`."""
+    D = np.array([h.reflected_inertia for h in hw])
+    N = np.array([h.ratio for h in hw])
+    parts_act, parts_qd, parts_dd = [], [], []
+    t0 = 0.0
+    half = len(timings) // 2
+    for k, (leg, t) in enumerate(zip(ctx.legs, timings)):
+        a, b, c, dphi, ddphi, u, sd = _sample_leg(leg, t, dt, t0)
+        x = sd**2
+        phidd = dphi * u[:, None] + ddphi * x[:, None]
+        act = a * u[:, None] + b * x[:, None] + c + D * phidd
+        parts_act.append(act)
+        parts_qd.append(dphi * sd[:, None])
+        parts_dd.append(phidd)
+        t0 += t.duration
+        if k + 1 in (half, len(timings)) and ctx.cycle.dwell > 0:
+            hold = ctx.hold_place if k + 1 == half else ctx.hold_pick
+            m = math.ceil((t0 + ctx.cycle.dwell) / dt - 1e-9) - math.ceil(t0 / dt - 1e-9)
+            parts_act.append(np.repeat(hold[None], m, axis=0))
+            parts_qd.append(np.zeros((m, N.size)))
+            parts_dd.append(np.zeros((m, N.size)))
+            t0 += ctx.cycle.dwell
+    act = np.vstack(parts_act)
+    qd = np.vstack(parts_qd)
+    phidd = np.vstack(parts_dd)
+    w = N * qd
+    n = N.size
+    tau_m = np.empty_like(act)
+    cur = np.empty_like(act)
+    volt = np.empty_like(act)
+    hold = np.empty(n)
+    for j, h in enumerate(hw):
+        tau_m[:, j] = act[:, j] / N[j] + h.drive.friction_torque(w[:, j])
+        cur[:, j] = h.motor.current(tau_m[:, j])
+        volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
+        hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))
+    return _Trace(tau_m, act - D * phidd, w, cur, volt, qd, hold, t0)
+
+
+def _least_dwell(h: JointHardware, tau: np.ndarray, hold: float, dt: float, allowed: float) -> float:
+    """The least extra dwell [s] (whole dt) holding ``hold`` after the cycle ``tau`` at
+    which joint ``h``'s RMS torque and periodic winding rise are within their limits;
+    inf if holding alone is too much. Both fall with the dwell (mean of a trace
+    diluted by a smaller constant)."""
+    m = h.motor
+    Tc = m.continuous_torque
+    if abs(hold) > Tc or m.thermal_resistance * float(m.copper_loss(hold)) > allowed:
+        return math.inf
+    M = tau.size
+    S = float(np.sum(tau**2))
+    # RMS: (S + n h^2) / (M + n) <= Tc^2
+    n_rms = 0 if S <= M * Tc**2 else math.ceil((S - M * Tc**2) / (Tc**2 - hold**2))
+    P = m.copper_loss(tau)
+    Ph = float(m.copper_loss(hold))
+
+    def rise(n: int) -> float:
+        trace = np.concatenate([P, np.full(n, Ph)]) if n else P
+        return m.periodic_temperature_rise(trace, dt)
+
+    # mean-power lower bound (the peak rise is at least the mean's steady rise)
+    Rth = m.thermal_resistance
+    Ps = float(np.sum(P))
+    if Rth * Ps / M <= allowed:
+        n_mean = 0
+    else:
+        n_mean = math.ceil((Rth * Ps - allowed * M) / max(allowed - Rth * Ph, 1e-300))
+    lo = max(n_rms, n_mean)
+    if rise(lo) <= allowed:
+        return lo * dt
+    hi = max(2 * lo, lo + M)
+    while rise(hi) > allowed:
+        lo, hi = hi, 2 * hi
+        if hi * dt > 1e5:
+            return math.inf
+    while hi - lo > max(1, int(1e-3 * (M + hi))):
+        mid = (lo + hi) // 2
+        if rise(mid) <= allowed:
+            hi = mid
+        else:
+            lo = mid
+    return hi * dt
+
+
+def _allowed_rise(m: Any, ambient: float) -> float:
+    t_max = DEFAULT_MAX_WINDING_C if m.max_winding_temperature is None else m.max_winding_temperature
+    return t_max - ambient
+
+
+#: Overshoot between grid points allowed to the limits the grid timing holds at its
+#: points (speeds, current, voltage, gear peak): the grid solution is not tightened
+#: between points; :func:`verify_design` re-times with ``standard_cycle``, which is.
+GRID_TOLERANCE = 0.02
+_GRID_HELD = {
+    "motor_peak_torque", "motor_max_speed", "drive_repeated_peak_torque",
+    "drive_momentary_peak_torque", "drive_max_input_speed", "dac_command_torque",
+    "amplifier_peak_current", "amplifier_voltage",
+}  # fmt: skip
+
+
+def _chk(name: str, joint: int, value: float, limit: float, unit: str, tol: float = 0.0) -> dict[str, Any]:
+    value, limit = float(value), float(limit)
+    t = tol if name in _GRID_HELD else 0.0
+    return {"name": name, "joint": joint, "value": value, "limit": limit, "unit": unit, "passed": bool(value <= limit * (1 + t) + 1e-12)}
+
+
+_RPM = 30.0 / math.pi
+
+
+def _checks(ctx: CandidateContext, tr: _Trace, hw: tuple[JointHardware, ...], dwell: float, dt: float, tol: float = GRID_TOLERANCE) -> list[dict[str, Any]]:
+    """Every check of validate's verdict table, on the planned cycle (move + sustained
+    dwell at the pick point): motor peak/RMS torque and speed, drive peak/momentary/
+    average torque and input speeds, the D/A command span, the amplifier's peak current,
+    voltage, continuous current and kind, the winding temperature."""
+    n_d = round(dwell / dt) if math.isfinite(dwell) else 0
+    out = []
+    for j, h in enumerate(hw):
+        k = j + 1
+        m, d, a = h.motor, h.drive, h.amplifier
+        tm = np.concatenate([tr.tau_m[:, j], np.full(n_d, tr.hold[j])])
+        td = np.abs(np.concatenate([tr.drive[:, j], np.full(n_d, ctx.hold_pick[j])]))
+        w = np.abs(np.concatenate([tr.w[:, j], np.zeros(n_d)]))
+        cur = np.concatenate([tr.current[:, j], np.full(n_d, float(m.current(tr.hold[j])))])
+        peak_d = float(np.max(td))
+        t_av = (np.sum(w * td**3) / np.sum(w)) ** (1 / 3) if np.sum(w) > 0 else float(np.mean(td**3)) ** (1 / 3)
+        allowed = _allowed_rise(m, ctx.cycle.ambient_c)
+        rise = m.periodic_temperature_rise(m.copper_loss(tm), dt) if math.isfinite(dwell) else math.inf
+        out += [
+            _chk("motor_peak_torque", k, np.max(np.abs(tr.tau_m[:, j])), m.peak_torque, "N m", tol),
+            _chk("motor_rms_torque", k, math.sqrt(float(np.mean(tm**2))) if math.isfinite(dwell) else math.inf, m.continuous_torque, "N m", tol),
+            _chk("motor_max_speed", k, np.max(w) * _RPM, m.max_speed * _RPM, "rpm", tol),
+            _chk("drive_repeated_peak_torque", k, peak_d, d.repeated_peak_torque, "N m", tol),
+            _chk("drive_momentary_peak_torque", k, peak_d, d.momentary_peak_torque, "N m", tol),
+            _chk("drive_average_torque", k, t_av, d.average_torque_limit, "N m", tol),
+            _chk("drive_max_input_speed", k, np.max(w) * _RPM, d.max_input_speed * _RPM, "rpm", tol),
+            _chk("drive_average_input_speed", k, np.mean(w) * _RPM, d.average_input_speed_limit * _RPM, "rpm", tol),
+            _chk("dac_command_torque", k, np.max(np.abs(tr.tau_m[:, j])), h.output_torque_limit / h.ratio, "N m", tol),
+            _chk("amplifier_peak_current", k, np.max(np.abs(cur)), a.peak_current, "A", tol),
+            _chk("amplifier_voltage", k, np.max(np.abs(tr.voltage[:, j])), a.max_output_voltage, "V", tol),
+            _chk("amplifier_continuous_current", k, math.sqrt(float(np.mean(cur**2))), a.continuous_current, "A", tol),
+            _chk("amplifier_suits_motor", k, 0.0 if h.amplifier_suits_motor else 1.0, 0.0, "-", tol),
+            _chk("winding_temperature_rise", k, rise, allowed, "K", tol),
+        ]
+    return out
+
+
+def _moving_mass(ctx: CandidateContext, options: Sequence[JointOption]) -> float:
+    total = ctx.moving_mass_kg
+    for j, o in zip(ctx.settings.joints, options):
+        if j in ctx.settings.moving_mounts:
+            m = ctx.catalog.motor(o.motor).mass
+            d = ctx.catalog.harmonic_drive(o.harmonic_drive).mass
+            total += (m if m is not None else math.nan) + (d if d is not None else math.nan)
+    return total
+
+
+def _failed_design(ctx: CandidateContext, options: Sequence[JointOption], name: str, joint: int, note: str) -> DrivetrainDesign:
+    chk = {"name": name, "joint": joint, "value": math.inf, "limit": 0.0, "unit": "-", "passed": False, "note": note}
+    return DrivetrainDesign(
+        dict(ctx.parameters), tuple(options), math.inf, math.inf, _moving_mass(ctx, options),
+        (), (chk,), (f"{name} j{joint}",), tuple(ctx.settings.joints),
+    )
+
+
+def _unreachable_joint(ctx: CandidateContext, hw: tuple[JointHardware, ...], keep: np.ndarray | None) -> int:
+    """The first joint (1-based) whose rows alone (with the fixed joints') admit no motion."""
+    for j in (ctx.settings.joints if keep is None else np.nonzero(keep)[0]):
+        only = np.zeros(len(hw), dtype=bool)
+        only[j] = True
+        try:
+            for leg in ctx.legs:
+                _time_leg(ctx, leg, hw, only)
+        except Unreachable:
+            return int(j) + 1
+    return int(ctx.settings.joints[0]) + 1
+
+
+def evaluate_candidate(
+    context: CandidateContext,
+    options: Sequence[JointOption],
+    parameters: Mapping[str, float] | None = None,
+    *,
+    drives: Sequence[HarmonicDrive] | None = None,
+) -> DrivetrainDesign:
+    """One candidate: the time-optimal cycle on the grid, its sustained period, the checks.
+
+    Parameters
+    ----------
+    context : CandidateContext
+    options : sequence of JointOption
+        One per ``context.settings.joints``.
+    parameters : mapping, optional
+        Reported with the design (default: the context's).
+    drives : sequence of HarmonicDrive, optional
+        Drives at continuous ratios (:func:`drive_at_ratio`) in place of the options'.
+
+    Returns
+    -------
+    DrivetrainDesign
+        ``sustained_cycle_time_s = inf`` and a failed check naming the joint when the
+        path cannot be traversed or no dwell makes the cycle sustainable.
+    """
+    ctx = context
+    options = tuple(options)
+    if len(options) != len(ctx.settings.joints):
+        raise ModelError(f"options: expected {len(ctx.settings.joints)}, got {len(options)}")
+    hw = ctx.hardware(options, drives)
+    try:
+        timings = [_time_leg(ctx, leg, hw) for leg in ctx.legs]
+    except Unreachable:
+        j = _unreachable_joint(ctx, hw, None)
+        return _failed_design(ctx, options, "path_unreachable", j, "the joint's limits admit no motion on the cycle's path")
+    dt = TRACE_PERIOD
+    tr = _trace(ctx, timings, hw, dt)
+    T = tr.duration
+    dwell = 0.0
+    limiting: list[str] = []
+    for j, h in enumerate(hw):
+        dj = _least_dwell(h, tr.tau_m[:, j], tr.hold[j], dt, _allowed_rise(h.motor, ctx.cycle.ambient_c))
+        if dj > dwell + 1e-12:
+            dwell, limiting = dj, [f"sustained j{j + 1}"]
+    sustained = T + dwell if math.isfinite(dwell) else math.inf
+    checks = _checks(ctx, tr, hw, dwell, dt)
+    failed = [f"{c['name']} j{c['joint']}" for c in checks if not c["passed"]]
+    active = _active_share(timings)
+    peak = tuple(float(np.max(np.abs(tr.qd[:, j]))) * 180 / math.pi for j in range(len(hw)))
+    return DrivetrainDesign(
+        parameters=dict(ctx.parameters if parameters is None else parameters),
+        options=options,
+        cycle_time_s=T,
+        sustained_cycle_time_s=sustained,
+        moving_mass_kg=_moving_mass(ctx, options),
+        peak_joint_speed_deg_s=peak,
+        checks=tuple(checks),
+        limiting=tuple(failed or limiting or active),
+        joints=tuple(ctx.settings.joints),
+    )
+
+
+def _active_share(timings: Sequence[_LegTiming]) -> list[str]:
+    """The limit active over most of the moving time."""
+    share: dict[str, float] = {}
+    for t in timings:
+        slack = (t.gamma - t.alpha * t.u[:, None] - t.beta * t.x[:-1, None]) / np.where(t.lim != 0, np.abs(t.lim), 1.0)
+        k = np.argmin(slack, axis=1)
+        for lab in (t.labels[i] for i in k):
+            share[lab] = share.get(lab, 0.0) + 1.0
+    return [max(share, key=share.get)] if share else []
+
+
+def _objective(settings: CodesignSettings, design: DrivetrainDesign) -> float:
+    if not design.passed:
+        return math.inf
+    if settings.objective == "sustained_cycle_time":
+        return design.sustained_cycle_time_s
+    if settings.objective == "moving_mass":
+        return design.moving_mass_kg
+    wt, wm = settings.weights
+    return wt * design.sustained_cycle_time_s + wm * design.moving_mass_kg
+
+
+# --------------------------------------------------------------------------- selection
+
+
+def _relaxed_bound(ctx: CandidateContext, j_pos: int, option: JointOption) -> tuple[float, str]:
+    """Cycle time with only this joint's limits (and the fixed joints'): a lower bound of
+    every combination holding the option. inf (with the reason) if none can hold it."""
+    j = ctx.settings.joints[j_pos]
+    opts = [option] * len(ctx.settings.joints)
+    hw = ctx.hardware(opts)
+    h = hw[j]
+    allowed = _allowed_rise(h.motor, ctx.cycle.ambient_c)
+    for name, hold in (("pick", ctx.hold_pick), ("place", ctx.hold_place)):
+        tm = hold[j] / h.ratio + float(h.drive.friction_torque(0.0))
+        if abs(tm) > h.motor.continuous_torque or h.motor.thermal_resistance * float(h.motor.copper_loss(tm)) > allowed:
+            return math.inf, "motor_rms_torque"
+        if abs(hold[j]) > h.drive.repeated_peak_torque:
+            return math.inf, "drive_repeated_peak_torque"
+    keep = np.ones(len(hw), dtype=bool)
+    keep[list(ctx.settings.joints)] = False
+    keep[j] = True
+    try:
+        T = sum(_time_leg(ctx, leg, hw, keep).duration for leg in ctx.legs)
+    except Unreachable:
+        return math.inf, "path_unreachable"
+    return T + 2 * ctx.cycle.dwell, ""
+
+
+def _bound_task(args: tuple[CandidateContext, int, JointOption]) -> tuple[float, str]:
+    return _relaxed_bound(*args)
+
+
+def _eval_task(args: tuple[CandidateContext, tuple[JointOption, ...]]) -> DrivetrainDesign:
+    return evaluate_candidate(args[0], args[1])
+
+
+def _option_mass(ctx: CandidateContext, j: int, o: JointOption) -> float:
+    if j not in ctx.settings.moving_mounts:
+        return 0.0
+    m = ctx.catalog.motor(o.motor).mass
+    d = ctx.catalog.harmonic_drive(o.harmonic_drive).mass
+    return (m if m is not None else math.nan) + (d if d is not None else math.nan)
+
+
+def select_parts(
+    context: CandidateContext,
+    settings: CodesignSettings | None = None,
+    *,
+    options: Sequence[Sequence[JointOption]] | None = None,
+    map: Callable[..., Iterable[Any]] = map,  # noqa: A002
+    keep_ranked: int = 0,
+) -> tuple[DrivetrainDesign, SelectionStats]:
+    """The exact discrete choice: the best combination of per-joint options that passes
+    every check, by branch-and-bound (module notes).
+
+    Parameters
+    ----------
+    context : CandidateContext
+    settings : CodesignSettings, optional
+        Default: the context's.
+    options : sequence (per chosen joint) of sequences of JointOption, optional
+        Default: :func:`joint_options` of the catalogue.
+    map : callable
+        ``map(fn, iterable)`` for the per-option bounds and the leaf batches (a process
+        or Dask executor's map); the result does not depend on it.
+    keep_ranked : int
+        Also return the best ``keep_ranked`` passing combinations (``stats.ranked``).
+
+    Returns
+    -------
+    (DrivetrainDesign, SelectionStats)
+        The best design; when nothing passes, the least-failing evaluated one and
+        ``stats.binding`` naming per joint the check that binds.
+    """
+    ctx = context
+    st = settings or ctx.settings
+    if st is not ctx.settings:
+        ctx = dataclasses.replace(ctx, settings=st)
+    J = len(st.joints)
+    per_joint = [list(o) for o in (options if options is not None else [joint_options(ctx.catalog, st)] * J)]
+    counts = tuple(len(o) for o in per_joint)
+    n_candidates = int(np.prod(counts)) if counts else 0
+    tasks = [(ctx, jp, o) for jp in range(J) for o in per_joint[jp]]
+    results = list(map(_bound_task, tasks))
+    bounds: list[list[tuple[float, float, int, JointOption]]] = []
+    reasons: list[dict[str, int]] = []
+    it = iter(results)
+    for jp in range(J):
+        rows, why = [], {}
+        for idx, o in enumerate(per_joint[jp]):
+            T, r = next(it)
+            if math.isfinite(T):
+                rows.append((T, _option_mass(ctx, st.joints[jp], o), idx, o))
+            else:
+                why[r] = why.get(r, 0) + 1
+        rows.sort(key=lambda r: (r[0], r[1], r[2]) if st.objective != "moving_mass" else (r[1], r[0], r[2]))
+        bounds.append(rows)
+        reasons.append(why)
+    wt, wm = (1.0, 0.0) if st.objective == "sustained_cycle_time" else ((0.0, 1.0) if st.objective == "moving_mass" else st.weights)
+    base_mass = ctx.moving_mass_kg
+
+    def lower(prefix: Sequence[tuple[float, float, int, JointOption]], depth: int) -> float:
+        t = max([p[0] for p in prefix] + [min((r[0] for r in bounds[k]), default=math.inf) for k in range(depth, J)])
+        m = base_mass + sum(p[1] for p in prefix) + sum(min((r[1] for r in bounds[k]), default=math.inf) for k in range(depth, J))
+        return (wt * t if wt else 0.0) + (wm * m if wm else 0.0)
+
+    best: DrivetrainDesign | None = None
+    best_key = (math.inf, ())
+    least_bad: DrivetrainDesign | None = None
+    least_bad_key = (math.inf, math.inf)
+    ranked: list[tuple[float, tuple[int, ...], tuple[JointOption, ...]]] = []
+    n_eval = 0
+    worst: dict[int, dict[str, Any]] = {}
+
+    def consider(keys: list[tuple[int, ...]], combos: list[tuple[JointOption, ...]]) -> None:
+        nonlocal best, best_key, least_bad, least_bad_key, n_eval
+        designs = list(map(_eval_task, [(ctx, c) for c in combos]))
+        n_eval += len(designs)
+        for key, d in zip(keys, designs):
+            f = _objective(st, d)
+            if math.isfinite(f):
+                if (f, key) < best_key:
+                    best, best_key = d, (f, key)
+                if keep_ranked:
+                    ranked.append((f, key, d.options))
+            else:
+                fails = d.failed
+                badness = (len(fails), sum(_violation(c) for c in fails))
+                if badness < least_bad_key:
+                    least_bad, least_bad_key = d, badness
+                for c in fails:
+                    cur = worst.get(c["joint"])
+                    if cur is None or _violation(c) < _violation(cur):
+                        worst[c["joint"]] = dict(c)
+
+    def threshold() -> float:
+        if keep_ranked and len(ranked) >= keep_ranked:
+            return sorted(r[0] for r in ranked)[keep_ranked - 1]
+        if keep_ranked:
+            return math.inf
+        return best_key[0]
+
+    def dfs(prefix: list[tuple[float, float, int, JointOption]], depth: int) -> None:
+        if depth == J - 1:
+            leaves = [r for r in bounds[depth] if lower(prefix + [r], J) < threshold()]
+            for k in range(0, len(leaves), st.batch):
+                chunk = [r for r in leaves[k : k + st.batch] if lower(prefix + [r], J) < threshold()]
+                if not chunk:
+                    break
+                consider(
+                    [tuple(p[2] for p in prefix + [r]) for r in chunk],
+                    [tuple(p[3] for p in prefix + [r]) for r in chunk],
+                )
+            return
+        for r in bounds[depth]:
+            if lower(prefix + [r], depth + 1) >= threshold():
+                if st.objective == "sustained_cycle_time":
+                    break  # sorted by the bound: the rest are no better
+                continue
+            dfs(prefix + [r], depth + 1)
+
+    if all(bounds):
+        dfs([], 0)
+    method = (
+        "branch-and-bound over the joints (depth first, options sorted by their bound); "
+        "bound of an option: the time-optimal cycle time with that joint's limits and the "
+        "fixed joints' only, a lower bound of the sustained cycle time of every combination "
+        "holding it (fewer rows never lengthen a time-optimal time; a sustained cycle is "
+        "never shorter than the cycle); moving mass summed exactly; a branch is dropped "
+        "only if its bound is not below the incumbent, so the optimum is the brute-force one"
+    )
+    binding: list[dict[str, Any]] = []
+    if best is None:
+        for jp, j in enumerate(st.joints):
+            w = worst.get(j + 1)
+            if w is not None:
+                binding.append({"joint": j + 1, **{k: v for k, v in w.items() if k != "joint"}})
+            else:
+                why = reasons[jp]
+                name = max(why, key=why.get) if why else "none_evaluated"
+                binding.append({"joint": j + 1, "name": name, "options_failing": int(sum(why.values())), "passed": False})
+        if least_bad is None:
+            opts = tuple(per_joint[jp][0] for jp in range(J)) if all(per_joint) else ()
+            least_bad = _failed_design(ctx, opts, binding[0]["name"] if binding else "none", binding[0]["joint"] if binding else 0, "no option passes alone") if opts else None
+    chosen = best if best is not None else least_bad
+    if chosen is None:
+        raise ModelError("options: no part of the catalogue fits the chosen joints")
+    ranked.sort(key=lambda r: (r[0], r[1]))
+    stats = SelectionStats(
+        method=method,
+        n_candidates=n_candidates,
+        n_evaluated=n_eval,
+        n_pruned=n_candidates - n_eval,
+        options_per_joint=counts,
+        binding=tuple(binding),
+        ranked=tuple((f, o) for f, _, o in ranked[: keep_ranked or 0]),
+    )
+    return chosen, stats
+
+
+def _violation(c: Mapping[str, Any]) -> float:
+    v, lim = float(c["value"]), float(c["limit"])
+    if not math.isfinite(v):
+        return math.inf
+    return (v - lim) / abs(lim) if lim else v
+
+
+# --------------------------------------------------------------------------- gradient
+
+
+def _multipliers(timings: Sequence[_LegTiming], ctx: CandidateContext) -> list[np.ndarray]:
+    """The time-optimal program's multipliers per leg, rows shaped as the leg's.
+
+    The discretised problem in ``x_1 .. x_{N-1}`` (``x_0 = x_N = 0``) minimises the convex
+    ``T(x) = sum 2 d_i / (sqrt x_i + sqrt x_{i+1})`` subject to the rows
+    ``alpha (x_{i+1} - x_i) / (2 d_i) + beta x_i <= gamma``, linear in ``x``. Reachability
+    gives its optimum ([pham2018]_, Theorem 1), so KKT holds there:
+    ``grad T + G_A^T lambda = 0``, ``lambda >= 0`` on the active rows ``A``; ``lambda`` by
+    non-negative least squares.
+    """
+    from scipy.optimize import nnls
+
+    out = []
+    for leg, t in zip(ctx.legs, timings):
+        x, d = t.x, leg.delta
+        N = d.size
+        sq = np.sqrt(np.maximum(x, 1e-300))
+        den = (sq[:-1] + sq[1:]) ** 2
+        gT = np.zeros(N + 1)
+        gT[:-1] -= 2 * d / den / (2 * sq[:-1])
+        gT[1:] -= 2 * d / den / (2 * sq[1:])
+        scale = np.where(t.lim != 0, np.abs(t.lim), 1.0)
+        slack = (t.gamma - t.alpha * t.u[:, None] - t.beta * t.x[:-1, None]) / scale
+        act = slack <= ACTIVE_TOL * (1 + np.abs(t.gamma) / scale)
+        ii, rr = np.nonzero(act)
+        G = np.zeros((ii.size, N + 1))
+        al, be = t.alpha[ii, rr] / scale[ii, rr], t.beta[ii, rr] / scale[ii, rr]
+        G[np.arange(ii.size), ii] += be - al / (2 * d[ii])
+        G[np.arange(ii.size), ii + 1] += al / (2 * d[ii])
+        free = slice(1, N)
+        lam = np.zeros(t.alpha.shape)
+        if ii.size:
+            sol, _ = nnls(G[:, free].T, -gT[free], maxiter=50 * ii.size)
+            lam[ii, rr] = sol / scale[ii, rr]
+        out.append(lam)
+    return out
+
+
+def cycle_time_gradient(
+    context: CandidateContext,
+    options: Sequence[JointOption],
+    *,
+    ratios: Sequence[float] | None = None,
+    problem: Any = None,
+    parameters: Mapping[str, float] | None = None,
+    variables: Sequence[str] = (),
+    base_arm: Arm | None = None,
+    step: float = 1e-6,
+) -> tuple[float, np.ndarray]:
+    """The move time of the cycle and its gradient by the envelope theorem.
+
+    With ``lambda`` the multipliers of the time-optimal program (:func:`_multipliers`),
+    ``dT/dtheta = sum lambda_r d g_r / d theta`` at the optimum, ``g_r = alpha u + beta x -
+    gamma`` the rows. Only the rows' coefficients are differentiated (by central
+    differences of the dynamics terms and the drive laws at fixed path samples, not the
+    time-optimal chain).
+
+    Parameters
+    ----------
+    context : CandidateContext
+        Of the mechanism at ``parameters``.
+    options : sequence of JointOption
+    ratios : sequence of float, optional
+        Continuous ratio per chosen joint (:func:`drive_at_ratio`); default the options'.
+    problem, parameters, variables, base_arm
+        With ``variables`` (names of the design problem's variables), their derivatives
+        too: the arm is rebuilt by :func:`design.handoff.design_to_arm` from
+        ``problem.parameters`` at each perturbed value.
+
+    Returns
+    -------
+    (T, grad)
+        ``T`` the sum of the legs' move times [s]; ``grad`` over ``(*variables, *ratios)``.
+    """
+    ctx = context
+    ratios = tuple(float(o.gear_ratio) for o in options) if ratios is None else tuple(ratios)
+
+    def drives_at(rs: Sequence[float]) -> list[HarmonicDrive]:
+        return [drive_at_ratio(ctx.catalog, o.harmonic_drive, r) for o, r in zip(options, rs)]
+
+    hw = ctx.hardware(options, drives_at(ratios))
+    timings = [_time_leg(ctx, leg, hw) for leg in ctx.legs]
+    lam = _multipliers(timings, ctx)
+    T = sum(t.duration for t in timings)
+    x_refs = [t.x for t in timings]
+
+    def rows_g(hw_: tuple[JointHardware, ...], terms: Sequence[tuple[np.ndarray, ...]] | None) -> list[np.ndarray]:
+        out = []
+        for k, (leg, t) in enumerate(zip(ctx.legs, timings)):
+            _, cap = _leg_rows(ctx, leg, hw_, None, None, None if terms is None else terms[k])
+            lin = Linearisation(x_refs[k], cap)
+            rows, _ = _leg_rows(ctx, leg, hw_, lin, None, None if terms is None else terms[k])
+            alpha, beta, gamma, _ = _segment(rows, leg.delta)
+            out.append(alpha * t.u[:, None] + beta * t.x[:-1, None] - gamma)
+        return out
+
+    grad = []
+    if variables:
+        from .handoff import design_to_arm
+
+        base = dict(parameters or ctx.parameters)
+        for v in variables:
+            gs = []
+            for sgn in (1.0, -1.0):
+                p = dict(base)
+                h = step * max(1.0, abs(p[v]))
+                p[v] = p[v] + sgn * h
+                full = {k: float(x) for k, x in problem.parameters({n: p[n] for n in problem.variable_names}).items()}
+                arm = design_to_arm(base_arm, problem.mechanism, full)
+                carried = arm.with_payload(ctx.settings.payload_kg) if ctx.settings.payload_kg > 0 else arm
+                bare = carried.replace(joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints))
+                terms = [tuple(t @ ctx.P for t in _terms(bare, leg.path)) for leg in ctx.legs]
+                gs.append((rows_g(hw, terms), h))
+            (gp, h), (gm, _) = gs
+            grad.append(sum(float(np.sum(lk * (a - b))) for lk, a, b in zip(lam, gp, gm)) / (2 * h))
+    for k in range(len(ratios)):
+        gs = []
+        for sgn in (1.0, -1.0):
+            rs = list(ratios)
+            lo, hi = min(sold_ratios(ctx.catalog, options[k].harmonic_drive)), max(sold_ratios(ctx.catalog, options[k].harmonic_drive))
+            h = step * max(1.0, rs[k])
+            rs[k] = float(np.clip(rs[k] + sgn * h, lo, hi))
+            gs.append((rows_g(ctx.hardware(options, drives_at(rs)), None), rs[k]))
+        (gp, rp), (gm, rm) = gs
+        grad.append(sum(float(np.sum(lk * (a - b))) for lk, a, b in zip(lam, gp, gm)) / (rp - rm) if rp != rm else 0.0)
+    return T, np.array(grad)
