@@ -47,8 +47,6 @@ inertia); they are summed for the joints named in ``CodesignSettings.moving_moun
 from __future__ import annotations
 
 import dataclasses
-import heapq
-import itertools
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -237,9 +235,7 @@ class DrivetrainDesign:
 
     @property
     def passed(self) -> bool:
-        return all(c["passed"] for c in self.checks) and math.isfinite(
-            self.sustained_cycle_time_s
-        )
+        return all(c["passed"] for c in self.checks) and math.isfinite(self.sustained_cycle_time_s)
 
     @property
     def failed(self) -> tuple[Mapping[str, Any], ...]:
@@ -392,7 +388,9 @@ def _suits(motor: Any, amp: Any) -> bool:
     return motor.kind in amp.motor_kinds and amp.peak_current >= motor.continuous_current
 
 
-def joint_options(catalog: Any, settings: CodesignSettings, ratios: Iterable[float] | None = None) -> list[JointOption]:
+def joint_options(
+    catalog: Any, settings: CodesignSettings, ratios: Iterable[float] | None = None
+) -> list[JointOption]:
     """Every compatible motor x harmonic drive x amplifier at the allowed ratios."""
     allowed = tuple(float(r) for r in (settings.ratios if ratios is None else ratios))
     motors = settings.motors or tuple(sorted(catalog.parts["motor"]))
@@ -474,9 +472,7 @@ class CandidateContext:
         if any(not 0 <= j < arm.n_joints for j in settings.joints):
             raise ModelError(f"joints: expected 0-based joints below {arm.n_joints}")
         payload = settings.payload_kg
-        geo = geometry or standard_cycle_path(
-            arm, spec.start, spec.direction, spec.corner_radius
-        )
+        geo = geometry or standard_cycle_path(arm, spec.start, spec.direction, spec.corner_radius)
         carried = arm.with_payload(payload) if payload > 0 else arm
         bare = carried.replace(
             joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
@@ -511,7 +507,9 @@ class CandidateContext:
             moving_mass_kg=float(moving_mass_kg),
         )
 
-    def hardware(self, options: Sequence[JointOption], drives: Sequence[HarmonicDrive] | None = None) -> tuple[JointHardware, ...]:
+    def hardware(
+        self, options: Sequence[JointOption], drives: Sequence[HarmonicDrive] | None = None
+    ) -> tuple[JointHardware, ...]:
         """The arm's hardware with ``options`` on the chosen joints (``drives`` overrides
         the drives, e.g. at a continuous ratio)."""
         hw = list(self.base_hardware)
@@ -594,7 +592,9 @@ def _leg_rows(
             )
         if con.speed_only and r.joint.size:
             with np.errstate(divide="ignore", invalid="ignore"):
-                xb = np.where(r.beta > 0, (r.fixed + r.limit) / np.where(r.beta > 0, r.beta, 1), np.inf)
+                xb = np.where(
+                    r.beta > 0, (r.fixed + r.limit) / np.where(r.beta > 0, r.beta, 1), np.inf
+                )
             cap = np.minimum(cap, xb.min(axis=1))
         if r.joint.size:
             rows.append(r)
@@ -622,7 +622,7 @@ def _time_leg(
 ) -> _LegTiming:
     """Time-optimal rest-to-rest timing of one leg on its grid (reachability, [pham2018]_),
     the voltage rows re-linearised at the last solution until the time settles."""
-    fixed, cap = _leg_rows(ctx, leg, hw, None, keep, terms)
+    _, cap = _leg_rows(ctx, leg, hw, None, keep, terms)
     x_ref = cap.copy()
     prev_T = math.inf
     for _ in range(MAX_ROUNDS):
@@ -679,7 +679,12 @@ def _sample_leg(leg: _Leg, t: _LegTiming, dt: float, t0: float) -> tuple[np.ndar
     return a, b, c, dphi, ddphi, u, sd
 
 
-def _trace(ctx: CandidateContext, timings: Sequence[_LegTiming], hw: tuple[JointHardware, ...], dt: float = TRACE_PERIOD) -> _Trace:
+def _trace(
+    ctx: CandidateContext,
+    timings: Sequence[_LegTiming],
+    hw: tuple[JointHardware, ...],
+    dt: float = TRACE_PERIOD,
+) -> _Trace:
     """Motor torque, drive torque, speed, current and voltage over the cycle (moves and
     the cycle's dwells), every ``dt``; as :func:`hsarm_core.motion.motor_torque_trace`."""
     D = np.array([h.reflected_inertia for h in hw])
@@ -720,7 +725,9 @@ def _trace(ctx: CandidateContext, timings: Sequence[_LegTiming], hw: tuple[Joint
     return _Trace(tau_m, act - D * phidd, w, cur, volt, qd, hold, t0)
 
 
-def _least_dwell(h: JointHardware, tau: np.ndarray, hold: float, dt: float, allowed: float) -> float:
+def _least_dwell(
+    h: JointHardware, tau: np.ndarray, hold: float, dt: float, allowed: float
+) -> float:
     """The least extra dwell [s] (whole dt) holding ``hold`` after the cycle ``tau`` at
     which joint ``h``'s RMS torque and periodic winding rise are within their limits;
     inf if holding alone is too much. Both fall with the dwell (mean of a trace
@@ -765,7 +772,9 @@ def _least_dwell(h: JointHardware, tau: np.ndarray, hold: float, dt: float, allo
 
 
 def _allowed_rise(m: Any, ambient: float) -> float:
-    t_max = DEFAULT_MAX_WINDING_C if m.max_winding_temperature is None else m.max_winding_temperature
+    t_max = (
+        DEFAULT_MAX_WINDING_C if m.max_winding_temperature is None else m.max_winding_temperature
+    )
     return t_max - ambient
 
 
@@ -780,16 +789,32 @@ _GRID_HELD = {
 }  # fmt: skip
 
 
-def _chk(name: str, joint: int, value: float, limit: float, unit: str, tol: float = 0.0) -> dict[str, Any]:
+def _chk(
+    name: str, joint: int, value: float, limit: float, unit: str, tol: float = 0.0
+) -> dict[str, Any]:
     value, limit = float(value), float(limit)
     t = tol if name in _GRID_HELD else 0.0
-    return {"name": name, "joint": joint, "value": value, "limit": limit, "unit": unit, "passed": bool(value <= limit * (1 + t) + 1e-12)}
+    return {
+        "name": name,
+        "joint": joint,
+        "value": value,
+        "limit": limit,
+        "unit": unit,
+        "passed": bool(value <= limit * (1 + t) + 1e-12),
+    }
 
 
 _RPM = 30.0 / math.pi
 
 
-def _checks(ctx: CandidateContext, tr: _Trace, hw: tuple[JointHardware, ...], dwell: float, dt: float, tol: float = GRID_TOLERANCE) -> list[dict[str, Any]]:
+def _checks(
+    ctx: CandidateContext,
+    tr: _Trace,
+    hw: tuple[JointHardware, ...],
+    dwell: float,
+    dt: float,
+    tol: float = GRID_TOLERANCE,
+) -> list[dict[str, Any]]:
     """Every check of validate's verdict table, on the planned cycle (move + sustained
     dwell at the pick point): motor peak/RMS torque and speed, drive peak/momentary/
     average torque and input speeds, the D/A command span, the amplifier's peak current,
@@ -804,23 +829,68 @@ def _checks(ctx: CandidateContext, tr: _Trace, hw: tuple[JointHardware, ...], dw
         w = np.abs(np.concatenate([tr.w[:, j], np.zeros(n_d)]))
         cur = np.concatenate([tr.current[:, j], np.full(n_d, float(m.current(tr.hold[j])))])
         peak_d = float(np.max(td))
-        t_av = (np.sum(w * td**3) / np.sum(w)) ** (1 / 3) if np.sum(w) > 0 else float(np.mean(td**3)) ** (1 / 3)
+        t_av = (
+            (np.sum(w * td**3) / np.sum(w)) ** (1 / 3)
+            if np.sum(w) > 0
+            else float(np.mean(td**3)) ** (1 / 3)
+        )
         allowed = _allowed_rise(m, ctx.cycle.ambient_c)
-        rise = m.periodic_temperature_rise(m.copper_loss(tm), dt) if math.isfinite(dwell) else math.inf
+        rise = (
+            m.periodic_temperature_rise(m.copper_loss(tm), dt) if math.isfinite(dwell) else math.inf
+        )
         out += [
             _chk("motor_peak_torque", k, np.max(np.abs(tr.tau_m[:, j])), m.peak_torque, "N m", tol),
-            _chk("motor_rms_torque", k, math.sqrt(float(np.mean(tm**2))) if math.isfinite(dwell) else math.inf, m.continuous_torque, "N m", tol),
+            _chk(
+                "motor_rms_torque",
+                k,
+                math.sqrt(float(np.mean(tm**2))) if math.isfinite(dwell) else math.inf,
+                m.continuous_torque,
+                "N m",
+                tol,
+            ),
             _chk("motor_max_speed", k, np.max(w) * _RPM, m.max_speed * _RPM, "rpm", tol),
             _chk("drive_repeated_peak_torque", k, peak_d, d.repeated_peak_torque, "N m", tol),
             _chk("drive_momentary_peak_torque", k, peak_d, d.momentary_peak_torque, "N m", tol),
             _chk("drive_average_torque", k, t_av, d.average_torque_limit, "N m", tol),
-            _chk("drive_max_input_speed", k, np.max(w) * _RPM, d.max_input_speed * _RPM, "rpm", tol),
-            _chk("drive_average_input_speed", k, np.mean(w) * _RPM, d.average_input_speed_limit * _RPM, "rpm", tol),
-            _chk("dac_command_torque", k, np.max(np.abs(tr.tau_m[:, j])), h.output_torque_limit / h.ratio, "N m", tol),
+            _chk(
+                "drive_max_input_speed", k, np.max(w) * _RPM, d.max_input_speed * _RPM, "rpm", tol
+            ),
+            _chk(
+                "drive_average_input_speed",
+                k,
+                np.mean(w) * _RPM,
+                d.average_input_speed_limit * _RPM,
+                "rpm",
+                tol,
+            ),
+            _chk(
+                "dac_command_torque",
+                k,
+                np.max(np.abs(tr.tau_m[:, j])),
+                h.output_torque_limit / h.ratio,
+                "N m",
+                tol,
+            ),
             _chk("amplifier_peak_current", k, np.max(np.abs(cur)), a.peak_current, "A", tol),
-            _chk("amplifier_voltage", k, np.max(np.abs(tr.voltage[:, j])), a.max_output_voltage, "V", tol),
-            _chk("amplifier_continuous_current", k, math.sqrt(float(np.mean(cur**2))), a.continuous_current, "A", tol),
-            _chk("amplifier_suits_motor", k, 0.0 if h.amplifier_suits_motor else 1.0, 0.0, "-", tol),
+            _chk(
+                "amplifier_voltage",
+                k,
+                np.max(np.abs(tr.voltage[:, j])),
+                a.max_output_voltage,
+                "V",
+                tol,
+            ),
+            _chk(
+                "amplifier_continuous_current",
+                k,
+                math.sqrt(float(np.mean(cur**2))),
+                a.continuous_current,
+                "A",
+                tol,
+            ),
+            _chk(
+                "amplifier_suits_motor", k, 0.0 if h.amplifier_suits_motor else 1.0, 0.0, "-", tol
+            ),
             _chk("winding_temperature_rise", k, rise, allowed, "K", tol),
         ]
     return out
@@ -836,17 +906,36 @@ def _moving_mass(ctx: CandidateContext, options: Sequence[JointOption]) -> float
     return total
 
 
-def _failed_design(ctx: CandidateContext, options: Sequence[JointOption], name: str, joint: int, note: str) -> DrivetrainDesign:
-    chk = {"name": name, "joint": joint, "value": math.inf, "limit": 0.0, "unit": "-", "passed": False, "note": note}
+def _failed_design(
+    ctx: CandidateContext, options: Sequence[JointOption], name: str, joint: int, note: str
+) -> DrivetrainDesign:
+    chk = {
+        "name": name,
+        "joint": joint,
+        "value": math.inf,
+        "limit": 0.0,
+        "unit": "-",
+        "passed": False,
+        "note": note,
+    }
     return DrivetrainDesign(
-        dict(ctx.parameters), tuple(options), math.inf, math.inf, _moving_mass(ctx, options),
-        (), (chk,), (f"{name} j{joint}",), tuple(ctx.settings.joints),
+        dict(ctx.parameters),
+        tuple(options),
+        math.inf,
+        math.inf,
+        _moving_mass(ctx, options),
+        (),
+        (chk,),
+        (f"{name} j{joint}",),
+        tuple(ctx.settings.joints),
     )
 
 
-def _unreachable_joint(ctx: CandidateContext, hw: tuple[JointHardware, ...], keep: np.ndarray | None) -> int:
+def _unreachable_joint(
+    ctx: CandidateContext, hw: tuple[JointHardware, ...], keep: np.ndarray | None
+) -> int:
     """The first joint (1-based) whose rows alone (with the fixed joints') admit no motion."""
-    for j in (ctx.settings.joints if keep is None else np.nonzero(keep)[0]):
+    for j in ctx.settings.joints if keep is None else np.nonzero(keep)[0]:
         only = np.zeros(len(hw), dtype=bool)
         only[j] = True
         try:
@@ -891,14 +980,22 @@ def evaluate_candidate(
         timings = [_time_leg(ctx, leg, hw) for leg in ctx.legs]
     except Unreachable:
         j = _unreachable_joint(ctx, hw, None)
-        return _failed_design(ctx, options, "path_unreachable", j, "the joint's limits admit no motion on the cycle's path")
+        return _failed_design(
+            ctx,
+            options,
+            "path_unreachable",
+            j,
+            "the joint's limits admit no motion on the cycle's path",
+        )
     dt = TRACE_PERIOD
     tr = _trace(ctx, timings, hw, dt)
     T = tr.duration
     dwell = 0.0
     limiting: list[str] = []
     for j, h in enumerate(hw):
-        dj = _least_dwell(h, tr.tau_m[:, j], tr.hold[j], dt, _allowed_rise(h.motor, ctx.cycle.ambient_c))
+        dj = _least_dwell(
+            h, tr.tau_m[:, j], tr.hold[j], dt, _allowed_rise(h.motor, ctx.cycle.ambient_c)
+        )
         if dj > dwell + 1e-12:
             dwell, limiting = dj, [f"sustained j{j + 1}"]
     sustained = T + dwell if math.isfinite(dwell) else math.inf
@@ -923,7 +1020,9 @@ def _active_share(timings: Sequence[_LegTiming]) -> list[str]:
     """The limit active over most of the moving time."""
     share: dict[str, float] = {}
     for t in timings:
-        slack = (t.gamma - t.alpha * t.u[:, None] - t.beta * t.x[:-1, None]) / np.where(t.lim != 0, np.abs(t.lim), 1.0)
+        slack = (t.gamma - t.alpha * t.u[:, None] - t.beta * t.x[:-1, None]) / np.where(
+            t.lim != 0, np.abs(t.lim), 1.0
+        )
         k = np.argmin(slack, axis=1)
         for lab in (t.labels[i] for i in k):
             share[lab] = share.get(lab, 0.0) + 1.0
@@ -952,9 +1051,12 @@ def _relaxed_bound(ctx: CandidateContext, j_pos: int, option: JointOption) -> tu
     hw = ctx.hardware(opts)
     h = hw[j]
     allowed = _allowed_rise(h.motor, ctx.cycle.ambient_c)
-    for name, hold in (("pick", ctx.hold_pick), ("place", ctx.hold_place)):
+    for hold in (ctx.hold_pick, ctx.hold_place):
         tm = hold[j] / h.ratio + float(h.drive.friction_torque(0.0))
-        if abs(tm) > h.motor.continuous_torque or h.motor.thermal_resistance * float(h.motor.copper_loss(tm)) > allowed:
+        if (
+            abs(tm) > h.motor.continuous_torque
+            or h.motor.thermal_resistance * float(h.motor.copper_loss(tm)) > allowed
+        ):
             return math.inf, "motor_rms_torque"
         if abs(hold[j]) > h.drive.repeated_peak_torque:
             return math.inf, "drive_repeated_peak_torque"
@@ -989,7 +1091,7 @@ def select_parts(
     settings: CodesignSettings | None = None,
     *,
     options: Sequence[Sequence[JointOption]] | None = None,
-    map: Callable[..., Iterable[Any]] = map,  # noqa: A002
+    map: Callable[..., Iterable[Any]] = map,
     keep_ranked: int = 0,
 ) -> tuple[DrivetrainDesign, SelectionStats]:
     """The exact discrete choice: the best combination of per-joint options that passes
@@ -1019,7 +1121,9 @@ def select_parts(
     if st is not ctx.settings:
         ctx = dataclasses.replace(ctx, settings=st)
     J = len(st.joints)
-    per_joint = [list(o) for o in (options if options is not None else [joint_options(ctx.catalog, st)] * J)]
+    per_joint = [
+        list(o) for o in (options if options is not None else [joint_options(ctx.catalog, st)] * J)
+    ]
     counts = tuple(len(o) for o in per_joint)
     n_candidates = int(np.prod(counts)) if counts else 0
     tasks = [(ctx, jp, o) for jp in range(J) for o in per_joint[jp]]
@@ -1035,15 +1139,30 @@ def select_parts(
                 rows.append((T, _option_mass(ctx, st.joints[jp], o), idx, o))
             else:
                 why[r] = why.get(r, 0) + 1
-        rows.sort(key=lambda r: (r[0], r[1], r[2]) if st.objective != "moving_mass" else (r[1], r[0], r[2]))
+        rows.sort(
+            key=lambda r: (
+                (r[0], r[1], r[2]) if st.objective != "moving_mass" else (r[1], r[0], r[2])
+            )
+        )
         bounds.append(rows)
         reasons.append(why)
-    wt, wm = (1.0, 0.0) if st.objective == "sustained_cycle_time" else ((0.0, 1.0) if st.objective == "moving_mass" else st.weights)
+    wt, wm = (
+        (1.0, 0.0)
+        if st.objective == "sustained_cycle_time"
+        else ((0.0, 1.0) if st.objective == "moving_mass" else st.weights)
+    )
     base_mass = ctx.moving_mass_kg
 
     def lower(prefix: Sequence[tuple[float, float, int, JointOption]], depth: int) -> float:
-        t = max([p[0] for p in prefix] + [min((r[0] for r in bounds[k]), default=math.inf) for k in range(depth, J)])
-        m = base_mass + sum(p[1] for p in prefix) + sum(min((r[1] for r in bounds[k]), default=math.inf) for k in range(depth, J))
+        t = max(
+            [p[0] for p in prefix]
+            + [min((r[0] for r in bounds[k]), default=math.inf) for k in range(depth, J)]
+        )
+        m = (
+            base_mass
+            + sum(p[1] for p in prefix)
+            + sum(min((r[1] for r in bounds[k]), default=math.inf) for k in range(depth, J))
+        )
         return (wt * t if wt else 0.0) + (wm * m if wm else 0.0)
 
     best: DrivetrainDesign | None = None
@@ -1084,22 +1203,24 @@ def select_parts(
 
     def dfs(prefix: list[tuple[float, float, int, JointOption]], depth: int) -> None:
         if depth == J - 1:
-            leaves = [r for r in bounds[depth] if lower(prefix + [r], J) < threshold()]
+            leaves = [r for r in bounds[depth] if lower([*prefix, r], J) < threshold()]
             for k in range(0, len(leaves), st.batch):
-                chunk = [r for r in leaves[k : k + st.batch] if lower(prefix + [r], J) < threshold()]
+                chunk = [
+                    r for r in leaves[k : k + st.batch] if lower([*prefix, r], J) < threshold()
+                ]
                 if not chunk:
                     break
                 consider(
-                    [tuple(p[2] for p in prefix + [r]) for r in chunk],
-                    [tuple(p[3] for p in prefix + [r]) for r in chunk],
+                    [tuple(p[2] for p in [*prefix, r]) for r in chunk],
+                    [tuple(p[3] for p in [*prefix, r]) for r in chunk],
                 )
             return
         for r in bounds[depth]:
-            if lower(prefix + [r], depth + 1) >= threshold():
+            if lower([*prefix, r], depth + 1) >= threshold():
                 if st.objective == "sustained_cycle_time":
                     break  # sorted by the bound: the rest are no better
                 continue
-            dfs(prefix + [r], depth + 1)
+            dfs([*prefix, r], depth + 1)
 
     if all(bounds):
         dfs([], 0)
@@ -1120,10 +1241,27 @@ def select_parts(
             else:
                 why = reasons[jp]
                 name = max(why, key=why.get) if why else "none_evaluated"
-                binding.append({"joint": j + 1, "name": name, "options_failing": int(sum(why.values())), "passed": False})
+                binding.append(
+                    {
+                        "joint": j + 1,
+                        "name": name,
+                        "options_failing": int(sum(why.values())),
+                        "passed": False,
+                    }
+                )
         if least_bad is None:
             opts = tuple(per_joint[jp][0] for jp in range(J)) if all(per_joint) else ()
-            least_bad = _failed_design(ctx, opts, binding[0]["name"] if binding else "none", binding[0]["joint"] if binding else 0, "no option passes alone") if opts else None
+            least_bad = (
+                _failed_design(
+                    ctx,
+                    opts,
+                    binding[0]["name"] if binding else "none",
+                    binding[0]["joint"] if binding else 0,
+                    "no option passes alone",
+                )
+                if opts
+                else None
+            )
     chosen = best if best is not None else least_bad
     if chosen is None:
         raise ModelError("options: no part of the catalogue fits the chosen joints")
@@ -1150,42 +1288,65 @@ def _violation(c: Mapping[str, Any]) -> float:
 # --------------------------------------------------------------------------- gradient
 
 
-def _multipliers(timings: Sequence[_LegTiming], ctx: CandidateContext) -> list[np.ndarray]:
-    """The time-optimal program's multipliers per leg, rows shaped as the leg's.
+def _multipliers(
+    timings: Sequence[_LegTiming], ctx: CandidateContext
+) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray], float]:
+    """The discretised time-optimal program solved as the convex program it is, with its
+    multipliers: per leg ``(lambda, x, u)`` and the total move time.
 
-    The discretised problem in ``x_1 .. x_{N-1}`` (``x_0 = x_N = 0``) minimises the convex
+    In ``x_1 .. x_{N-1}`` (``x_0 = x_N = 0``) it minimises the convex
     ``T(x) = sum 2 d_i / (sqrt x_i + sqrt x_{i+1})`` subject to the rows
-    ``alpha (x_{i+1} - x_i) / (2 d_i) + beta x_i <= gamma``, linear in ``x``. Reachability
-    gives its optimum ([pham2018]_, Theorem 1), so KKT holds there:
-    ``grad T + G_A^T lambda = 0``, ``lambda >= 0`` on the active rows ``A``; ``lambda`` by
-    non-negative least squares.
+    ``alpha (x_{i+1} - x_i) / (2 d_i) + beta x_i <= gamma``, linear in ``x`` (the rows of
+    the reachability solve, the voltage rows linearised at its solution). Solved by
+    cvxpy/Clarabel; ``lambda`` are the rows' dual values (KKT:
+    ``grad T + G^T lambda = 0``), shaped as the leg's rows. The reachability pass's greedy
+    profile is not always this program's optimum: where a row bounds ``x_i`` and
+    ``x_{i+1}`` from above together (a positive ``beta - alpha / (2 d)``), going as fast
+    as possible early can force a near-stop later; the convex program is the reference
+    the gradient is exact for.
     """
-    from scipy.optimize import nnls
+    import cvxpy as cp
 
-    out = []
+    lams, xs, us = [], [], []
+    total = 0.0
     for leg, t in zip(ctx.legs, timings):
-        x, d = t.x, leg.delta
+        d = leg.delta
         N = d.size
-        sq = np.sqrt(np.maximum(x, 1e-300))
-        den = (sq[:-1] + sq[1:]) ** 2
-        gT = np.zeros(N + 1)
-        gT[:-1] -= 2 * d / den / (2 * sq[:-1])
-        gT[1:] -= 2 * d / den / (2 * sq[1:])
-        scale = np.where(t.lim != 0, np.abs(t.lim), 1.0)
-        slack = (t.gamma - t.alpha * t.u[:, None] - t.beta * t.x[:-1, None]) / scale
-        act = slack <= ACTIVE_TOL * (1 + np.abs(t.gamma) / scale)
-        ii, rr = np.nonzero(act)
-        G = np.zeros((ii.size, N + 1))
-        al, be = t.alpha[ii, rr] / scale[ii, rr], t.beta[ii, rr] / scale[ii, rr]
-        G[np.arange(ii.size), ii] += be - al / (2 * d[ii])
-        G[np.arange(ii.size), ii + 1] += al / (2 * d[ii])
-        free = slice(1, N)
-        lam = np.zeros(t.alpha.shape)
-        if ii.size:
-            sol, _ = nnls(G[:, free].T, -gT[free], maxiter=50 * ii.size)
-            lam[ii, rr] = sol / scale[ii, rr]
-        out.append(lam)
-    return out
+        m = t.alpha.shape[1]
+        ii = np.repeat(np.arange(N), m)
+        rr = np.tile(np.arange(m), N)
+        al, be, ga = t.alpha.ravel(), t.beta.ravel(), t.gamma.ravel()
+        c0 = be - al / (2 * d[ii])  # coefficient of x_i
+        c1 = al / (2 * d[ii])  # coefficient of x_{i+1}
+        sc = np.maximum(np.maximum(np.abs(c0), np.abs(c1)), 1e-12)
+        # rows that cannot bind below 10x the reachability profile's largest x are left
+        # out (for the solver's scaling); the result is checked against that box
+        x_box = 10.0 * float(np.max(t.x)) + 1.0
+        ok = np.isfinite(ga) & ((np.abs(c0) + np.abs(c1)) > 0)
+        ok &= ga / sc < x_box * (np.maximum(c0, 0) + np.maximum(c1, 0)) / sc + 1e-9
+        rows = np.nonzero(ok)[0]
+        A = np.zeros((rows.size, N + 1))
+        A[np.arange(rows.size), ii[rows]] += c0[rows] / sc[rows]
+        A[np.arange(rows.size), ii[rows] + 1] += c1[rows] / sc[rows]
+        b = ga[rows] / sc[rows]
+        x = cp.Variable(N - 1, nonneg=True)
+        r = cp.sqrt(x)
+        obj = 2 * d[0] * cp.inv_pos(r[0]) + 2 * d[-1] * cp.inv_pos(r[-1])
+        obj = obj + cp.sum(cp.multiply(2 * d[1:-1], cp.inv_pos(r[:-1] + r[1:])))
+        con = A[:, 1:N] @ x <= b
+        prob = cp.Problem(cp.Minimize(obj), [con, x <= x_box])
+        prob.solve(solver=cp.CLARABEL)
+        if prob.status not in ("optimal", "optimal_inaccurate") or np.max(x.value) > 0.99 * x_box:
+            raise Unreachable(0, f"the convex time-optimal program: {prob.status}")
+        xv = np.r_[0.0, np.maximum(x.value, 0.0), 0.0]
+        lam = np.zeros(t.alpha.size)
+        lam[rows] = np.asarray(con.dual_value) / sc[rows]
+        lams.append(lam.reshape(t.alpha.shape))
+        xs.append(xv)
+        us.append(np.diff(xv) / (2 * d))
+        sq = np.sqrt(xv)
+        total += float(np.sum(2 * d / (sq[:-1] + sq[1:])))
+    return lams, xs, us, total
 
 
 def cycle_time_gradient(
@@ -1222,7 +1383,7 @@ def cycle_time_gradient(
     Returns
     -------
     (T, grad)
-        ``T`` the sum of the legs' move times [s]; ``grad`` over ``(*variables, *ratios)``.
+        ``T`` the move time of the legs by the convex program (:func:`_multipliers`) [s]; ``grad`` over ``(*variables, *ratios)``.
     """
     ctx = context
     ratios = tuple(float(o.gear_ratio) for o in options) if ratios is None else tuple(ratios)
@@ -1232,18 +1393,19 @@ def cycle_time_gradient(
 
     hw = ctx.hardware(options, drives_at(ratios))
     timings = [_time_leg(ctx, leg, hw) for leg in ctx.legs]
-    lam = _multipliers(timings, ctx)
-    T = sum(t.duration for t in timings)
+    lam, xs, us, T = _multipliers(timings, ctx)
     x_refs = [t.x for t in timings]
 
-    def rows_g(hw_: tuple[JointHardware, ...], terms: Sequence[tuple[np.ndarray, ...]] | None) -> list[np.ndarray]:
+    def rows_g(
+        hw_: tuple[JointHardware, ...], terms: Sequence[tuple[np.ndarray, ...]] | None
+    ) -> list[np.ndarray]:
         out = []
         for k, (leg, t) in enumerate(zip(ctx.legs, timings)):
             _, cap = _leg_rows(ctx, leg, hw_, None, None, None if terms is None else terms[k])
             lin = Linearisation(x_refs[k], cap)
             rows, _ = _leg_rows(ctx, leg, hw_, lin, None, None if terms is None else terms[k])
             alpha, beta, gamma, _ = _segment(rows, leg.delta)
-            out.append(alpha * t.u[:, None] + beta * t.x[:-1, None] - gamma)
+            out.append(alpha * us[k][:, None] + beta * xs[k][:-1, None] - gamma)
         return out
 
     grad = []
@@ -1257,10 +1419,21 @@ def cycle_time_gradient(
                 p = dict(base)
                 h = step * max(1.0, abs(p[v]))
                 p[v] = p[v] + sgn * h
-                full = {k: float(x) for k, x in problem.parameters({n: p[n] for n in problem.variable_names}).items()}
+                full = {
+                    k: float(x)
+                    for k, x in problem.parameters(
+                        {n: p[n] for n in problem.variable_names}
+                    ).items()
+                }
                 arm = design_to_arm(base_arm, problem.mechanism, full)
-                carried = arm.with_payload(ctx.settings.payload_kg) if ctx.settings.payload_kg > 0 else arm
-                bare = carried.replace(joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints))
+                carried = (
+                    arm.with_payload(ctx.settings.payload_kg)
+                    if ctx.settings.payload_kg > 0
+                    else arm
+                )
+                bare = carried.replace(
+                    joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
+                )
                 terms = [tuple(t @ ctx.P for t in _terms(bare, leg.path)) for leg in ctx.legs]
                 gs.append((rows_g(hw, terms), h))
             (gp, h), (gm, _) = gs
@@ -1269,10 +1442,333 @@ def cycle_time_gradient(
         gs = []
         for sgn in (1.0, -1.0):
             rs = list(ratios)
-            lo, hi = min(sold_ratios(ctx.catalog, options[k].harmonic_drive)), max(sold_ratios(ctx.catalog, options[k].harmonic_drive))
+            lo, hi = (
+                min(sold_ratios(ctx.catalog, options[k].harmonic_drive)),
+                max(sold_ratios(ctx.catalog, options[k].harmonic_drive)),
+            )
             h = step * max(1.0, rs[k])
             rs[k] = float(np.clip(rs[k] + sgn * h, lo, hi))
             gs.append((rows_g(ctx.hardware(options, drives_at(rs)), None), rs[k]))
         (gp, rp), (gm, rm) = gs
-        grad.append(sum(float(np.sum(lk * (a - b))) for lk, a, b in zip(lam, gp, gm)) / (rp - rm) if rp != rm else 0.0)
+        grad.append(
+            sum(float(np.sum(lk * (a - b))) for lk, a, b in zip(lam, gp, gm)) / (rp - rm)
+            if rp != rm
+            else 0.0
+        )
     return T, np.array(grad)
+
+
+# --------------------------------------------------------------------------- verify
+
+
+def verify_design(
+    context: CandidateContext,
+    options: Sequence[JointOption],
+    *,
+    n_grid: int | None = None,
+) -> DrivetrainDesign:
+    """A candidate re-timed by the project's peer: :func:`hsarm_core.motion.standard_cycle`
+    (the limits checked at 20 points per segment and tightened) and
+    :func:`hsarm_core.motion.sustained_cycle`; the checks strict (no grid tolerance) on
+    its trajectory sampled every 1 ms, the sustained dwell at the pick point."""
+    from hsarm_core.dynamics import joint_to_actuator
+    from hsarm_core.hardware import apply_hardware
+
+    ctx = context
+    options = tuple(options)
+    hw = ctx.hardware(options)
+    spec = ctx.cycle
+    try:
+        timing = standard_cycle(
+            ctx.arm, spec.start, spec.direction, hardware=hw, payload_kg=ctx.settings.payload_kg,
+            corner_radius=spec.corner_radius, dwell=spec.dwell, n_grid=int(n_grid or ctx.settings.n_grid),
+        )  # fmt: skip
+    except ModelError as exc:
+        return _failed_design(
+            ctx, options, "path_unreachable", _unreachable_joint(ctx, hw, None), str(exc)
+        )
+    try:
+        sus = sustained_cycle(
+            timing.arm, timing.trajectory, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c
+        )
+        dwell, limiting = sus.dwell, list(sus.limiting)
+    except HardwareLimitExceeded as exc:
+        thermal_cycle(timing.arm, timing.trajectory, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c)
+        dwell, limiting = math.inf, [str(exc)]
+    traj = timing.trajectory
+    steps = max(1, math.ceil(traj.duration / TRACE_PERIOD - 1e-9))
+    q, qd, qdd = traj.evaluate(TRACE_PERIOD * np.arange(steps))
+    arm_hw = apply_hardware(timing.arm, hw)
+    act = inverse_dynamics(arm_hw, q, qd, qdd, coordinates="actuator")
+    zero = joint_to_actuator(timing.arm, np.zeros(timing.arm.n_joints))
+    phid = joint_to_actuator(timing.arm, qd) - zero
+    phidd = joint_to_actuator(timing.arm, qdd) - zero
+    D = np.array([h.reflected_inertia for h in hw])
+    N = np.array([h.ratio for h in hw])
+    w = N * phid
+    tau_m, cur, volt, hold = (np.empty_like(act) for _ in range(3)) + (np.empty(N.size),)
+    for j, h in enumerate(hw):
+        tau_m[:, j] = act[:, j] / N[j] + h.drive.friction_torque(w[:, j])
+        cur[:, j] = h.motor.current(tau_m[:, j])
+        volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
+        hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))
+    tr = _Trace(tau_m, act - D * phidd, w, cur, volt, phid, hold, traj.duration)
+    checks = _checks(ctx, tr, hw, dwell, TRACE_PERIOD, tol=0.0)
+    failed = [f"{c['name']} j{c['joint']}" for c in checks if not c["passed"]]
+    return DrivetrainDesign(
+        parameters=dict(ctx.parameters),
+        options=options,
+        cycle_time_s=timing.cycle_time,
+        sustained_cycle_time_s=timing.cycle_time + dwell,
+        moving_mass_kg=_moving_mass(ctx, options),
+        peak_joint_speed_deg_s=tuple(
+            float(v) for v in np.max(np.abs(phid), axis=0) * 180 / math.pi
+        ),
+        checks=tuple(checks),
+        limiting=tuple(failed or limiting or [s[4] for s in timing.active_spans()][:1]),
+        joints=tuple(ctx.settings.joints),
+        method="standard_cycle",
+    )
+
+
+# --------------------------------------------------------------------------- co-design
+
+
+def _mechanism(
+    problem: Any, base_arm: Arm, values: Mapping[str, float]
+) -> tuple[dict[str, float], Arm, float]:
+    """Full parameters, the built arm and the moving mass of the design problem's variables."""
+    from .handoff import design_to_arm
+
+    full = {
+        k: float(v)
+        for k, v in problem.parameters(
+            {n: float(values[n]) for n in problem.variable_names}
+        ).items()
+    }
+    arm = design_to_arm(base_arm, problem.mechanism, full)
+    mass = float(problem.evaluate(full)["objectives"]["moving_mass"])
+    return full, arm, mass
+
+
+def _context(
+    problem: Any,
+    base_arm: Arm,
+    values: Mapping[str, float],
+    cycle: CycleSpec,
+    catalog: Any,
+    settings: CodesignSettings,
+    base_hardware: Sequence[JointHardware],
+) -> CandidateContext:
+    full, arm, mass = _mechanism(problem, base_arm, values)
+    return CandidateContext.build(
+        arm, cycle, catalog, settings, base_hardware, parameters=full, moving_mass_kg=mass
+    )
+
+
+def _continuous(
+    problem: Any,
+    base_arm: Arm,
+    start: Mapping[str, float],
+    options: tuple[JointOption, ...],
+    cycle: CycleSpec,
+    catalog: Any,
+    settings: CodesignSettings,
+    base_hardware: Sequence[JointHardware],
+    mass_cap: float,
+) -> tuple[dict[str, float], tuple[float, ...], float]:
+    """Mechanism variables and relaxed ratios for ``options``' parts by SLSQP on the move
+    time, its gradient by :func:`cycle_time_gradient`; the design problem's constraints
+    and the moving mass at most ``mass_cap``. Returns the variables, ratios and time."""
+    from scipy.optimize import minimize
+
+    names = list(problem.variable_names)
+    lo_v, hi_v, _ = problem.effective_bounds()
+    r_lo = [min(sold_ratios(catalog, o.harmonic_drive)) for o in options]
+    r_hi = [max(sold_ratios(catalog, o.harmonic_drive)) for o in options]
+    lo = np.r_[lo_v, r_lo]
+    hi = np.r_[hi_v, r_hi]
+    span = np.where(hi > lo, hi - lo, 1.0)
+    z0 = (np.r_[[float(start[n]) for n in names], [o.gear_ratio for o in options]] - lo) / span
+    cache: dict[bytes, tuple[float, np.ndarray]] = {}
+
+    def split(z: np.ndarray) -> tuple[dict[str, float], list[float]]:
+        v = lo + np.clip(z, 0, 1) * span
+        return dict(zip(names, v[: len(names)])), list(v[len(names) :])
+
+    def f(z: np.ndarray) -> tuple[float, np.ndarray]:
+        key = np.round(z, 12).tobytes()
+        if key not in cache:
+            vals, rs = split(z)
+            try:
+                ctx = _context(problem, base_arm, vals, cycle, catalog, settings, base_hardware)
+                T, g = cycle_time_gradient(
+                    ctx, options, ratios=rs, problem=problem, parameters=vals,
+                    variables=names, base_arm=base_arm,
+                )  # fmt: skip
+                cache[key] = (T, g * span)
+            except (Unreachable, ModelError):
+                cache[key] = (1e3, np.zeros_like(z))
+        return cache[key]
+
+    def cons_values(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        vals, _ = split(z)
+        ev = problem.evaluate(vals)
+        ineq, eq = [mass_cap - ev["objectives"]["moving_mass"]], []
+        for k, c in ev["constraints"].items():
+            if k.startswith("bounds."):
+                continue
+            v, b = c["value"], c["bound"]
+            if c["relation"] == "<=":
+                ineq.append(b - v)
+            elif c["relation"] == ">=":
+                ineq.append(v - b)
+            else:
+                eq.append(v - b)
+        return np.array(ineq), np.array(eq)
+
+    constraints = [{"type": "ineq", "fun": lambda z: cons_values(z)[0]}]
+    if cons_values(z0)[1].size:
+        constraints.append({"type": "eq", "fun": lambda z: cons_values(z)[1]})
+    res = minimize(
+        lambda z: f(z)[0], z0, jac=lambda z: f(z)[1], method="SLSQP",
+        bounds=[(0.0, 1.0)] * z0.size, constraints=constraints,
+        options={"maxiter": settings.max_iter, "ftol": 1e-6},
+    )  # fmt: skip
+    z = res.x if f(res.x)[0] <= f(z0)[0] and np.all(cons_values(res.x)[0] >= -1e-6) else z0
+    vals, rs = split(z)
+    return vals, tuple(rs), f(z)[0]
+
+
+def codesign(
+    problem: Any,
+    arm: Arm,
+    catalog: Any,
+    cycle: Any,
+    settings: CodesignSettings,
+    *,
+    base_hardware: Sequence[JointHardware],
+    map: Callable[..., Iterable[Any]] = map,
+    parameters: Mapping[str, float] | None = None,
+) -> CodesignResult:
+    """Sequential against co-designed drive train and mechanism for the standard cycle.
+
+    Parameters
+    ----------
+    problem : design.DesignProblem
+        The study's mechanism design problem (the source's objectives).
+    arm : Arm
+        The base arm (``design_to_arm`` builds each design on it).
+    catalog : hsarm_core.hardware.Catalog
+    cycle : CycleSpec, mapping (the study's ``motion.cycle`` keys) or None
+    settings : CodesignSettings
+    base_hardware : sequence of JointHardware
+        The study's per joint: the joints not chosen keep it; sensors and D/A from it.
+    map : callable
+        An executor's map (in-process, processes, Dask): results do not depend on it.
+    parameters : mapping, optional
+        The design problem's solved optimum (the sequential mechanism); solved here by
+        :func:`design.solvers.solve_ipopt` if not given.
+
+    Returns
+    -------
+    CodesignResult
+        Both designs re-timed and checked by :func:`verify_design`.
+
+    Notes
+    -----
+    Sequential: that mechanism, parts by the exact selection restricted to
+    ``settings.sequential_ratios`` (the source's 1:100), the time-optimal cycle.
+    Co-design: the exact selection over every allowed ratio at that mechanism; from its
+    best ``n_outer`` part sets, the mechanism variables and continuous ratios by
+    :func:`_continuous` (moving mass capped at the sequential's); at the best mechanism
+    found, the exact selection again. The best of these (by the objective) is the
+    co-design; it contains the sequential design's choice, so it is never worse on the
+    grid timing.
+    """
+    spec = CycleSpec.from_any(cycle)
+    if parameters is None:
+        from .solvers import solve_ipopt
+
+        res = solve_ipopt(problem)
+        if not res.success:
+            raise ModelError(f"problem: the sequential mechanism could not be solved: {res.reason}")
+        parameters = res.parameters
+    seq_vals = {n: float(parameters[n]) for n in problem.variable_names}
+    ctx_seq = _context(problem, arm, seq_vals, spec, catalog, settings, base_hardware)
+    J = len(settings.joints)
+    seq_opts = joint_options(catalog, settings, settings.sequential_ratios)
+    seq_grid, seq_stats = select_parts(ctx_seq, options=[seq_opts] * J, map=map)
+    all_grid, all_stats = select_parts(ctx_seq, map=map, keep_ranked=max(1, settings.n_outer))
+    stats = [seq_stats, all_stats]
+    contenders: list[tuple[float, CandidateContext, tuple[JointOption, ...]]] = []
+    if all_grid.passed:
+        contenders.append((_objective(settings, all_grid), ctx_seq, all_grid.options))
+    if seq_grid.passed:
+        contenders.append((_objective(settings, seq_grid), ctx_seq, seq_grid.options))
+    seen: set[tuple[Any, ...]] = set()
+    best_mech: tuple[float, dict[str, float]] | None = None
+    for _, opts in all_stats.ranked:
+        key = tuple(
+            (o.motor, _drive_group(catalog.harmonic_drive(o.harmonic_drive)), o.amplifier)
+            for o in opts
+        )
+        if key in seen:
+            continue
+        seen.add(key)
+        vals, _, T = _continuous(
+            problem,
+            arm,
+            seq_vals,
+            opts,
+            spec,
+            catalog,
+            settings,
+            base_hardware,
+            ctx_seq.moving_mass_kg + 1e-9,
+        )
+        if best_mech is None or T < best_mech[0]:
+            best_mech = (T, vals)
+    if best_mech is not None and any(
+        abs(best_mech[1][n] - seq_vals[n]) > 1e-9 * max(1, abs(seq_vals[n])) for n in seq_vals
+    ):
+        ctx_new = _context(problem, arm, best_mech[1], spec, catalog, settings, base_hardware)
+        new_grid, new_stats = select_parts(ctx_new, map=map)
+        stats.append(new_stats)
+        if new_grid.passed:
+            contenders.append((_objective(settings, new_grid), ctx_new, new_grid.options))
+    sequential = verify_design(ctx_seq, seq_grid.options)
+    if contenders:
+        contenders.sort(key=lambda c: c[0])
+        verified = [verify_design(c[1], c[2]) for c in contenders[:2]]
+        ok = [d for d in verified if d.passed] or verified
+        co = min(ok, key=lambda d: (_objective(settings, d), d.sustained_cycle_time_s))
+    else:
+        co = verify_design(ctx_seq, all_grid.options)
+    gain = (
+        co.sustained_cycle_time_s / sequential.sustained_cycle_time_s
+        if math.isfinite(sequential.sustained_cycle_time_s)
+        else math.nan
+    )
+    method = (
+        f"{all_stats.method}. Sequential: the design problem's optimum, parts by that "
+        f"selection at ratios {list(settings.sequential_ratios)}. Co-design: the selection "
+        f"over ratios {list(settings.ratios)}; from its best {settings.n_outer} part sets "
+        "SLSQP over the mechanism variables and the relaxed ratios (ratings interpolated "
+        "linearly between sold ratios) on the cycle time, gradient by the envelope theorem "
+        "from the time-optimal program's multipliers; the selection again at the best "
+        "mechanism. Reported numbers: re-timed by hsarm_core.motion.standard_cycle and "
+        "sustained_cycle, checks strict."
+    )
+    binding = all_stats.binding if not co.passed else ()
+    return CodesignResult(
+        cycle=spec.to_summary(),
+        sequential=sequential,
+        codesign=co,
+        gain=gain,
+        method=method,
+        n_candidates=sum(s.n_candidates for s in stats),
+        n_evaluated=sum(s.n_evaluated for s in stats),
+        n_pruned=sum(s.n_pruned for s in stats),
+        binding=tuple(binding),
+    )
