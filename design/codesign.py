@@ -78,10 +78,12 @@ __all__ = [
     "DrivetrainDesign",
     "JointOption",
     "SelectionStats",
+    "chunked_map",
     "codesign",
     "cycle_time_gradient",
     "drive_at_ratio",
     "evaluate_candidate",
+    "evaluate_chunk",
     "joint_options",
     "select_parts",
     "sold_ratios",
@@ -601,16 +603,62 @@ def _leg_rows(
     return rows, cap
 
 
-def _segment(rows: Sequence[Any], delta: np.ndarray) -> tuple[np.ndarray, ...]:
+def _segment(
+    rows: Sequence[Any], delta: np.ndarray, scale: np.ndarray | None = None
+) -> tuple[np.ndarray, ...]:
     al = np.concatenate([r.alpha for r in rows], axis=1)
     be = np.concatenate([r.beta for r in rows], axis=1)
     fx = np.concatenate([r.fixed for r in rows], axis=1)
     lm = np.concatenate([r.limit for r in rows], axis=1)
+    if scale is not None:
+        lm = lm * scale
     lim = np.concatenate([lm[:-1], lm[1:]], axis=1)
     alpha = np.concatenate([al[:-1], al[1:] + 2.0 * delta[:, None] * be[1:]], axis=1)
     beta = np.concatenate([be[:-1], be[1:]], axis=1)
     gamma = np.concatenate([fx[:-1], fx[1:]], axis=1) + lim
     return alpha, beta, gamma, lim
+
+
+#: Rounds of tightening the grid's limits where the motion oversteps them in between.
+TIGHTEN_ROUNDS = 4
+#: Overstep between grid points (relative) that triggers a tightening.
+TIGHTEN_TOL = 2e-3
+
+
+def _fine_ratios(
+    ctx: CandidateContext, leg: _Leg, hw: tuple[JointHardware, ...], x: np.ndarray, u: np.ndarray
+) -> dict[str, np.ndarray]:
+    """Per segment and joint the largest ``|value| / limit`` between the grid points (the
+    fine table, 20 points per segment) of the motor current, gear torque and voltage
+    limits, each segment at its own constant ``s_ddot``: shape (N, n) each."""
+    a, b, c, dphi, ddphi = leg.fine
+    N = leg.delta.size
+    f = np.arange(leg.fine_s.size)
+    i = np.minimum(f // TRACE_DENSITY, N - 1)
+    ui = u[i]
+    xf = np.maximum(x[i] + 2.0 * ui * (leg.fine_s - leg.s[i]), 0.0)
+    D = np.array([h.reflected_inertia for h in hw])
+    Nr = np.array([h.ratio for h in hw])
+    phidd = dphi * ui[:, None] + ddphi * xf[:, None]
+    act = a * ui[:, None] + b * xf[:, None] + c + D * phidd
+    w = Nr * dphi * np.sqrt(xf)[:, None]
+    out = {k: np.zeros((N, Nr.size)) for k in ("motor_current", "drive_torque", "voltage")}
+    for j, h in enumerate(hw):
+        tm = act[:, j] / Nr[j] + h.drive.friction_torque(w[:, j])
+        v = h.motor.voltage(h.motor.current(tm), w[:, j])
+        for name, r in (
+            ("motor_current", np.abs(tm) / h.motor_torque_limit),
+            ("drive_torque", np.abs(act[:, j] - D[j] * phidd[:, j]) / h.drive.repeated_peak_torque),
+            ("voltage", np.abs(v) / h.amplifier.max_output_voltage),
+        ):
+            np.maximum.at(out[name][:, j], i, r)
+            # the segment's end point belongs to it too
+            np.maximum.at(
+                out[name][:, j],
+                np.maximum(i - 1, 0)[f % TRACE_DENSITY == 0],
+                r[f % TRACE_DENSITY == 0],
+            )
+    return out
 
 
 def _time_leg(
@@ -619,16 +667,24 @@ def _time_leg(
     hw: tuple[JointHardware, ...],
     keep: np.ndarray | None = None,
     terms: tuple[np.ndarray, ...] | None = None,
+    tighten: bool = False,
 ) -> _LegTiming:
     """Time-optimal rest-to-rest timing of one leg on its grid (reachability, [pham2018]_),
-    the voltage rows re-linearised at the last solution until the time settles."""
+    the voltage rows re-linearised at the last solution until the time settles; with
+    ``tighten``, the limits of the segments where the motion oversteps them between the
+    grid points (:func:`_fine_ratios`) scaled down and the leg solved again, as
+    :func:`hsarm_core.motion.time_optimal` does (at most ``TIGHTEN_ROUNDS``)."""
     _, cap = _leg_rows(ctx, leg, hw, None, keep, terms)
     x_ref = cap.copy()
     prev_T = math.inf
-    for _ in range(MAX_ROUNDS):
+    scale = None
+    rounds_t = 0
+    for _ in range(MAX_ROUNDS + TIGHTEN_ROUNDS):
         lin = Linearisation(x_ref, cap)
         rows, _ = _leg_rows(ctx, leg, hw, lin, keep, terms)
-        alpha, beta, gamma, lim = _segment(rows, leg.delta)
+        if scale is None:
+            scale = np.ones((leg.s.size, sum(r.joint.size for r in rows)))
+        alpha, beta, gamma, lim = _segment(rows, leg.delta, scale)
         cap_end = float(cap[-1]) if math.isfinite(cap[-1]) else 1e300
         sol = solve_reachability(alpha, beta, gamma, leg.delta, 0.0, 0.0, cap_end)
         sq = np.sqrt(np.maximum(sol.x, 0.0))
@@ -636,10 +692,32 @@ def _time_leg(
         if np.any(den <= 0):
             raise Unreachable(int(np.argmax(den <= 0)), "the limits stop the motion")
         T = float(np.sum(2.0 * leg.delta / den))
-        if abs(prev_T - T) <= LINEARISATION_RTOL * T:
-            break
+        settled = abs(prev_T - T) <= LINEARISATION_RTOL * T
         prev_T = T
         x_ref = sol.x
+        if not settled:
+            continue
+        if not tighten or rounds_t >= TIGHTEN_ROUNDS:
+            break
+        ratios = _fine_ratios(ctx, leg, hw, sol.x, sol.u)
+        over = False
+        col = 0
+        for r in rows:
+            m = r.joint.size
+            if r.name in ratios:
+                rat = ratios[r.name][:, r.joint]  # (N, m)
+                bad = rat > 1.0 + TIGHTEN_TOL
+                if np.any(bad):
+                    over = True
+                    f = np.where(bad, (1.0 - 1e-4) / rat, 1.0)
+                    blk = scale[:, col : col + m]
+                    blk[:-1] = np.minimum(blk[:-1], f * blk[:-1])
+                    blk[1:] = np.minimum(blk[1:], f * blk[1:])
+            col += m
+        if not over:
+            break
+        rounds_t += 1
+        prev_T = math.inf
     labels = sum((r.labels for r in rows), ())
     return _LegTiming(sol.x, sol.u, T, alpha, beta, gamma, lim, labels + labels)
 
@@ -729,17 +807,28 @@ def _least_dwell(
     h: JointHardware, tau: np.ndarray, hold: float, dt: float, allowed: float
 ) -> float:
     """The least extra dwell [s] (whole dt) holding ``hold`` after the cycle ``tau`` at
-    which joint ``h``'s RMS torque and periodic winding rise are within their limits;
-    inf if holding alone is too much. Both fall with the dwell (mean of a trace
-    diluted by a smaller constant)."""
+    which joint ``h``'s RMS torque, periodic winding rise and the amplifier's RMS
+    current (against its continuous rating) are within their limits; inf if holding
+    alone is too much. All fall with the dwell (mean of a trace diluted by a smaller
+    constant)."""
     m = h.motor
     Tc = m.continuous_torque
-    if abs(hold) > Tc or m.thermal_resistance * float(m.copper_loss(hold)) > allowed:
+    Ic = h.amplifier.continuous_current
+    i_hold = abs(float(m.current(hold)))
+    if abs(hold) > Tc or i_hold > Ic or m.thermal_resistance * float(m.copper_loss(hold)) > allowed:
         return math.inf
     M = tau.size
-    S = float(np.sum(tau**2))
-    # RMS: (S + n h^2) / (M + n) <= Tc^2
-    n_rms = 0 if S <= M * Tc**2 else math.ceil((S - M * Tc**2) / (Tc**2 - hold**2))
+
+    def least(S: float, limit: float, held: float) -> int:
+        # (S + n held^2) / (M + n) <= limit^2
+        if S <= M * limit**2:
+            return 0
+        return math.ceil((S - M * limit**2) / max(limit**2 - held**2, 1e-300))
+
+    n_rms = max(
+        least(float(np.sum(tau**2)), Tc, abs(hold)),
+        least(float(np.sum(m.current(tau) ** 2)), Ic, i_hold),
+    )
     P = m.copper_loss(tau)
     Ph = float(m.copper_loss(hold))
 
@@ -781,7 +870,7 @@ def _allowed_rise(m: Any, ambient: float) -> float:
 #: Overshoot between grid points allowed to the limits the grid timing holds at its
 #: points (speeds, current, voltage, gear peak): the grid solution is not tightened
 #: between points; :func:`verify_design` re-times with ``standard_cycle``, which is.
-GRID_TOLERANCE = 0.02
+GRID_TOLERANCE = 0.005
 _GRID_HELD = {
     "motor_peak_torque", "motor_max_speed", "drive_repeated_peak_torque",
     "drive_momentary_peak_torque", "drive_max_input_speed", "dac_command_torque",
@@ -977,7 +1066,7 @@ def evaluate_candidate(
         raise ModelError(f"options: expected {len(ctx.settings.joints)}, got {len(options)}")
     hw = ctx.hardware(options, drives)
     try:
-        timings = [_time_leg(ctx, leg, hw) for leg in ctx.legs]
+        timings = [_time_leg(ctx, leg, hw, tighten=True) for leg in ctx.legs]
     except Unreachable:
         j = _unreachable_joint(ctx, hw, None)
         return _failed_design(
@@ -1070,12 +1159,34 @@ def _relaxed_bound(ctx: CandidateContext, j_pos: int, option: JointOption) -> tu
     return T + 2 * ctx.cycle.dwell, ""
 
 
-def _bound_task(args: tuple[CandidateContext, int, JointOption]) -> tuple[float, str]:
-    return _relaxed_bound(*args)
+def _bound_chunk(
+    ctx: CandidateContext, items: Sequence[tuple[int, JointOption]]
+) -> list[tuple[float, str]]:
+    """The bounds of a chunk of (joint position, option): one task per chunk, so the
+    context travels once per chunk to a worker process."""
+    return [_relaxed_bound(ctx, jp, o) for jp, o in items]
 
 
-def _eval_task(args: tuple[CandidateContext, tuple[JointOption, ...]]) -> DrivetrainDesign:
-    return evaluate_candidate(args[0], args[1])
+def evaluate_chunk(
+    ctx: CandidateContext, combos: Sequence[Sequence[JointOption]]
+) -> list[DrivetrainDesign]:
+    """:func:`evaluate_candidate` of each combination (one executor task)."""
+    return [evaluate_candidate(ctx, c) for c in combos]
+
+
+def chunked_map(
+    map_fn: Callable[..., Iterable[Any]],
+    fn: Callable[..., list[Any]],
+    ctx: CandidateContext,
+    items: Sequence[Any],
+    chunk: int,
+) -> list[Any]:
+    """``fn(ctx, chunk)`` over ``items`` cut into chunks, through ``map_fn`` (builtin map
+    semantics: ``map_fn(fn, ctxs, chunks)``), flattened in order."""
+    parts = [list(items[k : k + chunk]) for k in range(0, len(items), max(1, chunk))]
+    if not parts:
+        return []
+    return [r for out in map_fn(fn, [ctx] * len(parts), parts) for r in out]
 
 
 def _option_mass(ctx: CandidateContext, j: int, o: JointOption) -> float:
@@ -1126,8 +1237,8 @@ def select_parts(
     ]
     counts = tuple(len(o) for o in per_joint)
     n_candidates = int(np.prod(counts)) if counts else 0
-    tasks = [(ctx, jp, o) for jp in range(J) for o in per_joint[jp]]
-    results = list(map(_bound_task, tasks))
+    tasks = [(jp, o) for jp in range(J) for o in per_joint[jp]]
+    results = chunked_map(map, _bound_chunk, ctx, tasks, st.batch)
     bounds: list[list[tuple[float, float, int, JointOption]]] = []
     reasons: list[dict[str, int]] = []
     it = iter(results)
@@ -1175,7 +1286,7 @@ def select_parts(
 
     def consider(keys: list[tuple[int, ...]], combos: list[tuple[JointOption, ...]]) -> None:
         nonlocal best, best_key, least_bad, least_bad_key, n_eval
-        designs = list(map(_eval_task, [(ctx, c) for c in combos]))
+        designs = chunked_map(map, evaluate_chunk, ctx, combos, max(1, math.ceil(len(combos) / 8)))
         n_eval += len(designs)
         for key, d in zip(keys, designs):
             f = _objective(st, d)
@@ -1314,7 +1425,6 @@ def _multipliers(
         N = d.size
         m = t.alpha.shape[1]
         ii = np.repeat(np.arange(N), m)
-        rr = np.tile(np.arange(m), N)
         al, be, ga = t.alpha.ravel(), t.beta.ravel(), t.gamma.ravel()
         c0 = be - al / (2 * d[ii])  # coefficient of x_i
         c1 = al / (2 * d[ii])  # coefficient of x_{i+1}
@@ -1400,7 +1510,7 @@ def cycle_time_gradient(
         hw_: tuple[JointHardware, ...], terms: Sequence[tuple[np.ndarray, ...]] | None
     ) -> list[np.ndarray]:
         out = []
-        for k, (leg, t) in enumerate(zip(ctx.legs, timings)):
+        for k, leg in enumerate(ctx.legs):
             _, cap = _leg_rows(ctx, leg, hw_, None, None, None if terms is None else terms[k])
             lin = Linearisation(x_refs[k], cap)
             rows, _ = _leg_rows(ctx, leg, hw_, lin, None, None if terms is None else terms[k])
