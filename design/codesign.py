@@ -449,6 +449,21 @@ class CandidateContext:
     parameters: Mapping[str, float] = field(default_factory=dict)
     moving_mass_kg: float = 0.0
 
+    def __getstate__(self) -> dict[str, Any]:
+        # the Catalog's read-only views do not pickle: ship its parts as plain dicts
+        state = dict(self.__dict__)
+        cat = state["catalog"]
+        state["catalog"] = ({k: dict(v) for k, v in cat.parts.items()}, tuple(cat.files))
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        from hsarm_core.hardware import Catalog
+
+        parts, files = state["catalog"]
+        state = dict(state, catalog=Catalog(parts, files))
+        for k, v in state.items():
+            object.__setattr__(self, k, v)
+
     @classmethod
     def build(
         cls,
@@ -620,7 +635,7 @@ def _segment(
 
 
 #: Rounds of tightening the grid's limits where the motion oversteps them in between.
-TIGHTEN_ROUNDS = 4
+TIGHTEN_ROUNDS = 3
 #: Overstep between grid points (relative) that triggers a tightening.
 TIGHTEN_TOL = 2e-3
 
@@ -643,6 +658,8 @@ def _fine_ratios(
     act = a * ui[:, None] + b * xf[:, None] + c + D * phidd
     w = Nr * dphi * np.sqrt(xf)[:, None]
     out = {k: np.zeros((N, Nr.size)) for k in ("motor_current", "drive_torque", "voltage")}
+    # segment i holds the fine points 20 i .. 20 (i + 1), both ends
+    idx = TRACE_DENSITY * np.arange(N)[:, None] + np.arange(TRACE_DENSITY + 1)[None, :]
     for j, h in enumerate(hw):
         tm = act[:, j] / Nr[j] + h.drive.friction_torque(w[:, j])
         v = h.motor.voltage(h.motor.current(tm), w[:, j])
@@ -651,13 +668,7 @@ def _fine_ratios(
             ("drive_torque", np.abs(act[:, j] - D[j] * phidd[:, j]) / h.drive.repeated_peak_torque),
             ("voltage", np.abs(v) / h.amplifier.max_output_voltage),
         ):
-            np.maximum.at(out[name][:, j], i, r)
-            # the segment's end point belongs to it too
-            np.maximum.at(
-                out[name][:, j],
-                np.maximum(i - 1, 0)[f % TRACE_DENSITY == 0],
-                r[f % TRACE_DENSITY == 0],
-            )
+            out[name][:, j] = r[idx].max(axis=1)
     return out
 
 
@@ -679,6 +690,7 @@ def _time_leg(
     prev_T = math.inf
     scale = None
     rounds_t = 0
+    tightened = False
     for _ in range(MAX_ROUNDS + TIGHTEN_ROUNDS):
         lin = Linearisation(x_ref, cap)
         rows, _ = _leg_rows(ctx, leg, hw, lin, keep, terms)
@@ -692,7 +704,7 @@ def _time_leg(
         if np.any(den <= 0):
             raise Unreachable(int(np.argmax(den <= 0)), "the limits stop the motion")
         T = float(np.sum(2.0 * leg.delta / den))
-        settled = abs(prev_T - T) <= LINEARISATION_RTOL * T
+        settled = tightened or abs(prev_T - T) <= LINEARISATION_RTOL * T
         prev_T = T
         x_ref = sol.x
         if not settled:
@@ -717,7 +729,7 @@ def _time_leg(
         if not over:
             break
         rounds_t += 1
-        prev_T = math.inf
+        tightened = True
     labels = sum((r.labels for r in rows), ())
     return _LegTiming(sol.x, sol.u, T, alpha, beta, gamma, lim, labels + labels)
 
