@@ -1628,7 +1628,8 @@ def verify_design(
     D = np.array([h.reflected_inertia for h in hw])
     N = np.array([h.ratio for h in hw])
     w = N * phid
-    tau_m, cur, volt, hold = (np.empty_like(act) for _ in range(3)) + (np.empty(N.size),)
+    tau_m, cur, volt = (np.empty_like(act) for _ in range(3))
+    hold = np.empty(N.size)
     for j, h in enumerate(hw):
         tau_m[:, j] = act[:, j] / N[j] + h.drive.friction_torque(w[:, j])
         cur[:, j] = h.motor.current(tau_m[:, j])
@@ -1862,7 +1863,7 @@ def codesign(
     sequential = verify_design(ctx_seq, seq_grid.options)
     if contenders:
         contenders.sort(key=lambda c: c[0])
-        verified = [verify_design(c[1], c[2]) for c in contenders[:2]]
+        verified = [verify_design(c[1], c[2]) for c in contenders[:2]] + [sequential]
         ok = [d for d in verified if d.passed] or verified
         co = min(ok, key=lambda d: (_objective(settings, d), d.sustained_cycle_time_s))
     else:
