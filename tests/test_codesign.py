@@ -10,7 +10,6 @@ import itertools
 import json
 import math
 
-import numpy as np
 import pytest
 
 from design import design_to_arm
