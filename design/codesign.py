@@ -573,6 +573,20 @@ class _LegTiming:
     labels: tuple[str, ...]
 
 
+def _voltage_joints(hw: tuple[JointHardware, ...]) -> np.ndarray:
+    """Joints whose voltage limit can bind: ``V(i(T_limit), w_max) > V_max`` of the motor's
+    own law at its current limit and fastest allowed shaft speed. Elsewhere the current
+    and speed rows imply the voltage rows (``|V| <= R_v |i| + Ke |w|``), which are left
+    out: exact, and no re-linearisation is needed for them."""
+    out = np.zeros(len(hw), dtype=bool)
+    for j, h in enumerate(hw):
+        m = h.motor
+        i_max = abs(float(m.current(h.motor_torque_limit)))
+        w_max = min(m.max_speed, h.drive.max_input_speed)
+        out[j] = float(m.voltage(i_max, w_max)) > h.amplifier.max_output_voltage
+    return out
+
+
 def _leg_rows(
     ctx: CandidateContext,
     leg: _Leg,
@@ -580,9 +594,12 @@ def _leg_rows(
     lin: Linearisation | None,
     keep: np.ndarray | None,
     terms: tuple[np.ndarray, ...] | None = None,
+    which: str = "all",
 ) -> tuple[list[Any], np.ndarray]:
     """The envelope rows of ``hw`` at the leg's grid points; ``keep`` (bool per joint)
-    keeps only those joints' rows. Returns the Rows and the speed cap."""
+    keeps only those joints' rows; ``which`` 'fixed' (all but the voltage rows),
+    'voltage' (those, for the joints :func:`_voltage_joints` names) or 'all'. Returns
+    the Rows and the speed cap."""
     D = np.array([h.reflected_inertia for h in hw])
     a, b, c = terms if terms is not None else (leg.a, leg.b, leg.c)
     p = leg.path
@@ -593,12 +610,20 @@ def _leg_rows(
     grid = GridTerms(p, ta, tb, tc, ctx.P)
     rows = []
     cap = np.full(leg.s.size, np.inf)
+    vj = _voltage_joints(hw) if which != "fixed" else None
     for con in envelope_constraints(hw):
+        volt = con.name == "voltage"
+        if (which == "fixed" and volt) or (which == "voltage" and not volt):
+            continue
+        if volt and not np.any(vj):
+            continue
         if con.needs_linearisation and lin is None:
             continue
         r = con.rows(grid, lin)
-        if keep is not None:
-            sel = keep[r.joint]
+        sel = np.ones(r.joint.size, dtype=bool) if keep is None else keep[r.joint]
+        if volt:
+            sel &= vj[r.joint]
+        if not np.all(sel):
             r = dataclasses.replace(
                 r,
                 alpha=r.alpha[:, sel],
@@ -687,13 +712,18 @@ def _time_leg(
     :func:`hsarm_core.motion.time_optimal` does (at most ``TIGHTEN_ROUNDS``)."""
     _, cap = _leg_rows(ctx, leg, hw, None, keep, terms)
     x_ref = cap.copy()
+    fixed, _ = _leg_rows(ctx, leg, hw, Linearisation(x_ref, cap), keep, terms, "fixed")
+    rounds_needed = bool(np.any(_voltage_joints(hw) & (True if keep is None else keep)))
     prev_T = math.inf
     scale = None
     rounds_t = 0
-    tightened = False
+    tightened = not rounds_needed
     for _ in range(MAX_ROUNDS + TIGHTEN_ROUNDS):
         lin = Linearisation(x_ref, cap)
-        rows, _ = _leg_rows(ctx, leg, hw, lin, keep, terms)
+        if rounds_needed:
+            rows = fixed + _leg_rows(ctx, leg, hw, lin, keep, terms, "voltage")[0]
+        else:
+            rows = fixed
         if scale is None:
             scale = np.ones((leg.s.size, sum(r.joint.size for r in rows)))
         alpha, beta, gamma, lim = _segment(rows, leg.delta, scale)
