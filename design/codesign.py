@@ -47,6 +47,7 @@ inertia); they are summed for the joints named in ``CodesignSettings.moving_moun
 from __future__ import annotations
 
 import dataclasses
+import heapq
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -144,6 +145,9 @@ class CodesignSettings:
     ambient_c : float
     batch : int
         Leaves evaluated per ``map`` call in :func:`select_parts`.
+    max_evaluations : int
+        Full evaluations :func:`select_parts` may spend; if the bound has not closed the
+        search by then, the result says so (``exact=False``) with the gap.
     """
 
     joints: tuple[int, ...] = (0, 1, 2)
@@ -161,6 +165,7 @@ class CodesignSettings:
     max_iter: int = 15
     ambient_c: float = 40.0
     batch: int = 64
+    max_evaluations: int = 20000
 
     def __post_init__(self) -> None:
         if self.objective not in ("sustained_cycle_time", "moving_mass", "weighted"):
@@ -283,6 +288,8 @@ class SelectionStats:
     options_per_joint: tuple[int, ...]
     binding: tuple[Mapping[str, Any], ...] = ()
     ranked: tuple[tuple[float, tuple[JointOption, ...]], ...] = ()
+    exact: bool = True
+    gap: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -298,6 +305,8 @@ class CodesignResult:
     n_evaluated: int
     n_pruned: int
     binding: tuple[Mapping[str, Any], ...] = ()
+    exact: bool = True
+    gap: float = 0.0
 
     def to_summary(self) -> dict[str, Any]:
         """summary.json's ``codesign`` block (issue 13's contract, plus extra keys)."""
@@ -310,6 +319,8 @@ class CodesignResult:
             "n_candidates": int(self.n_candidates),
             "n_evaluated": int(self.n_evaluated),
             "n_pruned": int(self.n_pruned),
+            "exact": bool(self.exact),
+            "gap": float(self.gap) if math.isfinite(self.gap) else None,
             "binding": [_json_check(b) if "value" in b else dict(b) for b in self.binding],
         }
 
@@ -1375,10 +1386,55 @@ def select_parts(
                 continue
             dfs([*prefix, r], depth + 1)
 
+    stopped_at = -math.inf  # the bound where a capped search stopped
+
+    def best_first() -> None:
+        """Combinations in increasing order of their bound (the bound is monotone in each
+        joint's sorted index: the max of the times, or the sum of the masses), ``batch``
+        at a time; stops when the next bound is not below the incumbent (exact) or at
+        ``max_evaluations``."""
+        nonlocal stopped_at
+        start = (0,) * J
+        heap = [(lower([bounds[k][0] for k in range(J)], J), start)]
+        seen = {start}
+        while heap:
+            batch: list[tuple[int, ...]] = []
+            while heap and len(batch) < st.batch:
+                b, idx = heap[0]
+                if b >= threshold():
+                    heap.clear()
+                    break
+                heapq.heappop(heap)
+                batch.append(idx)
+                for k in range(J):
+                    if idx[k] + 1 < len(bounds[k]):
+                        nxt = (*idx[:k], idx[k] + 1, *idx[k + 1 :])
+                        if nxt not in seen:
+                            seen.add(nxt)
+                            heapq.heappush(
+                                heap, (lower([bounds[m][nxt[m]] for m in range(J)], J), nxt)
+                            )
+            if not batch:
+                return
+            if n_eval + len(batch) > st.max_evaluations:
+                stopped_at = lower([bounds[m][batch[0][m]] for m in range(J)], J)
+                return
+            rows = [[bounds[m][idx[m]] for m in range(J)] for idx in batch]
+            consider(
+                [tuple(r[2] for r in row) for row in rows],
+                [tuple(r[3] for r in row) for row in rows],
+            )
+
     if all(bounds):
-        dfs([], 0)
+        if st.objective == "weighted":
+            dfs([], 0)
+        else:
+            best_first()
+    exact = stopped_at == -math.inf
+    gap = 0.0 if exact else max(best_key[0] - stopped_at, 0.0)
     method = (
-        "branch-and-bound over the joints (depth first, options sorted by their bound); "
+        "branch-and-bound over the joints (best first for the time or mass objective, "
+        "depth first for the weighted one; options sorted by their bound); "
         "bound of an option: the time-optimal cycle time with that joint's limits and the "
         "fixed joints' only, a lower bound of the sustained cycle time of every combination "
         "holding it (fewer rows never lengthen a time-optimal time; a sustained cycle is "
@@ -1427,6 +1483,8 @@ def select_parts(
         options_per_joint=counts,
         binding=tuple(binding),
         ranked=tuple((f, o) for f, _, o in ranked[: keep_ranked or 0]),
+        exact=exact,
+        gap=gap,
     )
     return chosen, stats
 
@@ -1924,4 +1982,6 @@ def codesign(
         n_evaluated=sum(s.n_evaluated for s in stats),
         n_pruned=sum(s.n_pruned for s in stats),
         binding=tuple(binding),
+        exact=all(s.exact for s in stats),
+        gap=max(s.gap for s in stats),
     )
