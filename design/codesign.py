@@ -24,7 +24,15 @@ Issue 13, items 1-3. Three pieces:
   ``T_sustained >= T >= max_j T_j(o_j)``, and the moving mass is a sum over joints; a
   branch whose bound is not below the incumbent's objective cannot hold a better
   combination and is dropped. What is dropped is exactly what the bound excludes, so the
-  result equals brute-force enumeration (``tests/test_codesign.py`` checks it).
+  result equals brute-force enumeration (``tests/test_codesign.py`` checks it). Caveat:
+  "more rows never shorten the time" holds for the discretised program's optimum; the
+  reachability pass returns that optimum only where no row bounds ``x_i`` and
+  ``x_{i+1}`` from above together (then the feasible set is a lattice and its greedy
+  profile is the componentwise maximum). On the thesis cycle such rows exist and the
+  convex program of :func:`_multipliers` is up to ~4.5 % faster on a leg than the
+  greedy profile, so the bound is as valid as the solver's monotonicity. A search that
+  reaches ``CodesignSettings.max_evaluations`` stops and reports ``exact=False`` with
+  the gap between the incumbent and the smallest open bound.
 * **Co-design vs sequential** (:func:`codesign`): sequential = the source's practice: the
   mechanism optimum of the design problem (the source's objectives), then the parts chosen
   for it at the source's 1:100 ratio (``CodesignSettings.sequential_ratios``) by the same
