@@ -1265,6 +1265,7 @@ def select_parts(
     options: Sequence[Sequence[JointOption]] | None = None,
     map: Callable[..., Iterable[Any]] = map,
     keep_ranked: int = 0,
+    bound_cache: dict[tuple[int, JointOption], tuple[float, str]] | None = None,
 ) -> tuple[DrivetrainDesign, SelectionStats]:
     """The exact discrete choice: the best combination of per-joint options that passes
     every check, by branch-and-bound (module notes).
@@ -1281,6 +1282,9 @@ def select_parts(
         or Dask executor's map); the result does not depend on it.
     keep_ranked : int
         Also return the best ``keep_ranked`` passing combinations (``stats.ranked``).
+    bound_cache : dict, optional
+        ``(joint position, option) -> bound`` shared between selections on the same
+        context (filled here).
 
     Returns
     -------
@@ -1299,7 +1303,10 @@ def select_parts(
     counts = tuple(len(o) for o in per_joint)
     n_candidates = int(np.prod(counts)) if counts else 0
     tasks = [(jp, o) for jp in range(J) for o in per_joint[jp]]
-    results = chunked_map(map, _bound_chunk, ctx, tasks, st.batch)
+    cache = {} if bound_cache is None else bound_cache
+    todo = [t for t in tasks if t not in cache]
+    cache.update(zip(todo, chunked_map(map, _bound_chunk, ctx, todo, st.batch)))
+    results = [cache[t] for t in tasks]
     bounds: list[list[tuple[float, float, int, JointOption]]] = []
     reasons: list[dict[str, int]] = []
     it = iter(results)
@@ -1917,8 +1924,11 @@ def codesign(
     ctx_seq = _context(problem, arm, seq_vals, spec, catalog, settings, base_hardware)
     J = len(settings.joints)
     seq_opts = joint_options(catalog, settings, settings.sequential_ratios)
-    seq_grid, seq_stats = select_parts(ctx_seq, options=[seq_opts] * J, map=map)
-    all_grid, all_stats = select_parts(ctx_seq, map=map, keep_ranked=max(1, settings.n_outer))
+    cache: dict[tuple[int, JointOption], tuple[float, str]] = {}
+    all_grid, all_stats = select_parts(
+        ctx_seq, map=map, keep_ranked=max(1, settings.n_outer), bound_cache=cache
+    )
+    seq_grid, seq_stats = select_parts(ctx_seq, options=[seq_opts] * J, map=map, bound_cache=cache)
     stats = [seq_stats, all_stats]
     contenders: list[tuple[float, CandidateContext, tuple[JointOption, ...]]] = []
     if all_grid.passed:
