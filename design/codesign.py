@@ -1,0 +1,2005 @@
+"""Co-design of the drive train with the mechanism for the standard cycle's sustained rate.
+
+Issue 13, items 1-3. Three pieces:
+
+* **One candidate** (:func:`evaluate_candidate`): a drive train per chosen joint
+  (:class:`JointOption`: motor, harmonic drive, amplifier, ratio) on one mechanism design,
+  timed time-optimally on the standard cycle [adept-cycle]_ by reachability (TOPP-RA
+  [pham2018]_, :func:`hsarm_core.motion.reachability.solve_reachability`, with the
+  envelope rows of :mod:`hsarm_core.motion.envelope`), then checked. What does not depend
+  on the drive train is computed once per mechanism (:class:`CandidateContext`): the
+  joint path ``q(s), q'(s), q''(s)`` of each leg and the inverse-dynamics terms
+  ``tau = a u + b x + c`` of the arm *without* reflected inertia ((2.2.2)). A drive train
+  changes only the diagonal ``N^2 J`` in actuator coordinates (docs/source.md §2.2), so
+  ``tau_act = P^T (a u + b x + c) + N^2 J (phi' u + phi'' x)`` exactly. The thermal trace
+  is sampled every 1 ms from the grid solution (constant ``s_ddot`` per segment, the terms
+  interpolated from 20 points per segment), the sustained cycle is the least extra dwell
+  at the pick point as :func:`hsarm_core.motion.sustained_cycle` defines it.
+* **The exact discrete choice** (:func:`select_parts`): branch-and-bound over the joints
+  (depth first, options sorted by their bound). The bound of a joint's option is the
+  time-optimal cycle time with only that joint's limits and those of the fixed joints:
+  more rows never shorten a time-optimal time (the feasible set shrinks), the joints' rows
+  are independent in actuator coordinates (joint k's rows hold only ``N_k^2 J_k``), and a
+  sustained cycle is never shorter than the cycle. So for any combination
+  ``T_sustained >= T >= max_j T_j(o_j)``, and the moving mass is a sum over joints; a
+  branch whose bound is not below the incumbent's objective cannot hold a better
+  combination and is dropped. What is dropped is exactly what the bound excludes, so the
+  result equals brute-force enumeration (``tests/test_codesign.py`` checks it). Caveat:
+  "more rows never shorten the time" holds for the discretised program's optimum; the
+  reachability pass returns that optimum only where no row bounds ``x_i`` and
+  ``x_{i+1}`` from above together (then the feasible set is a lattice and its greedy
+  profile is the componentwise maximum). On the thesis cycle such rows exist and the
+  convex program of :func:`_multipliers` is up to ~4.5 % faster on a leg than the
+  greedy profile, so the bound is as valid as the solver's monotonicity. A search that
+  reaches ``CodesignSettings.max_evaluations`` stops and reports ``exact=False`` with
+  the gap between the incumbent and the smallest open bound.
+* **Co-design vs sequential** (:func:`codesign`): sequential = the source's practice: the
+  mechanism optimum of the design problem (the source's objectives), then the parts chosen
+  for it at the source's 1:100 ratio (``CodesignSettings.sequential_ratios``) by the same
+  exact selection, then the time-optimal cycle. Co-design: the exact selection over every
+  sold ratio gives the best few part sets; for each, the mechanism variables and the
+  ratios (continuous, :func:`drive_at_ratio`) are optimised together by SLSQP on the
+  cycle time with its gradient from the time-optimal program's multipliers (envelope
+  theorem, :func:`cycle_time_gradient`), subject to the design problem's constraints;
+  the ratios are rounded to the sold neighbours and the parts selected again exactly at
+  the new mechanism. Both designs are re-timed by
+  :func:`hsarm_core.motion.standard_cycle` (which checks the limits between grid points)
+  and :func:`hsarm_core.motion.sustained_cycle` for the reported numbers.
+
+Left out: the masses of drive-train parts are not added to the links' dynamics (as in the
+rest of the project, :func:`hsarm_core.hardware.apply_hardware` adds only the motor-side
+inertia); they are summed for the joints named in ``CodesignSettings.moving_mounts``
+(default none: the thesis arm's motors 1-3 sit on the base and the turret).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import heapq
+import math
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hsarm_core.arm import Arm
+from hsarm_core.dynamics import inverse_dynamics
+from hsarm_core.errors import HardwareLimitExceeded, ModelError
+from hsarm_core.hardware import HarmonicDrive, JointHardware
+from hsarm_core.motion.constraints import GridTerms, Linearisation
+from hsarm_core.motion.cycle import (
+    STANDARD_CORNER_RADIUS,
+    standard_cycle,
+    standard_cycle_path,
+)
+from hsarm_core.motion.envelope import envelope_constraints
+from hsarm_core.motion.path import sample_path
+from hsarm_core.motion.reachability import Unreachable, solve_reachability
+from hsarm_core.motion.thermal import sustained_cycle, thermal_cycle
+from hsarm_core.validate.reference import DEFAULT_MAX_WINDING_C
+
+__all__ = [
+    "CandidateContext",
+    "CodesignResult",
+    "CodesignSettings",
+    "CycleSpec",
+    "DrivetrainDesign",
+    "JointOption",
+    "SelectionStats",
+    "chunked_map",
+    "codesign",
+    "cycle_time_gradient",
+    "drive_at_ratio",
+    "evaluate_candidate",
+    "evaluate_chunk",
+    "joint_options",
+    "select_parts",
+    "sold_ratios",
+    "verify_design",
+]
+
+#: Sample period of the thermal trace [s] (as the study's motion phase).
+TRACE_PERIOD = 1e-3
+#: Points per grid segment the dynamics terms are tabulated at for the trace.
+TRACE_DENSITY = 20
+#: Relative change of the cycle time at which the voltage linearisation stops.
+LINEARISATION_RTOL = 1e-4
+MAX_ROUNDS = 8
+#: Relative slack under which a row counts as active for the multipliers.
+ACTIVE_TOL = 1e-6
+
+
+# --------------------------------------------------------------------------- data
+
+
+@dataclass(frozen=True)
+class JointOption:
+    """One joint's drive train: catalogue names and the drive's ratio."""
+
+    motor: str
+    harmonic_drive: str
+    amplifier: str
+    gear_ratio: float
+    sensor: str | None = None
+
+
+@dataclass(frozen=True)
+class CodesignSettings:
+    """What is chosen and for what.
+
+    Parameters
+    ----------
+    joints : tuple of int
+        0-based joints whose drive train is chosen; the others keep ``base_hardware``.
+    ratios : tuple of float
+        Sold ratios allowed.
+    objective : {'sustained_cycle_time', 'moving_mass', 'weighted'}
+    weights : (float, float)
+        (time [1/s], mass [1/kg]) of 'weighted'.
+    payload_kg : float
+    n_grid : int
+        Grid points per leg.
+    motors, harmonic_drives, amplifiers : tuple of str or None
+        Restrict the catalogue (None: every part of the kind).
+    sequential_ratios : tuple of float
+        Ratios of the sequential design's part selection (the source's 1:100).
+    moving_mounts : tuple of int
+        Joints whose drive train rides on a moving link: its mass joins the moving mass.
+    n_outer : int
+        Part sets of the discrete choice the continuous co-design starts from.
+    max_iter : int
+        SLSQP iterations of the continuous co-design.
+    ambient_c : float
+    batch : int
+        Leaves evaluated per ``map`` call in :func:`select_parts`.
+    max_evaluations : int
+        Full evaluations :func:`select_parts` may spend; if the bound has not closed the
+        search by then, the result says so (``exact=False``) with the gap.
+    """
+
+    joints: tuple[int, ...] = (0, 1, 2)
+    ratios: tuple[float, ...] = (50, 80, 100, 120, 160)
+    objective: str = "sustained_cycle_time"
+    weights: tuple[float, float] = (1.0, 0.0)
+    payload_kg: float = 1.0
+    n_grid: int = 100
+    motors: tuple[str, ...] | None = None
+    harmonic_drives: tuple[str, ...] | None = None
+    amplifiers: tuple[str, ...] | None = None
+    sequential_ratios: tuple[float, ...] = (100,)
+    moving_mounts: tuple[int, ...] = ()
+    n_outer: int = 2
+    max_iter: int = 15
+    ambient_c: float = 40.0
+    batch: int = 64
+    max_evaluations: int = 20000
+
+    def __post_init__(self) -> None:
+        if self.objective not in ("sustained_cycle_time", "moving_mass", "weighted"):
+            raise ModelError(
+                "objective: expected 'sustained_cycle_time', 'moving_mass' or 'weighted', "
+                f"got {self.objective!r}"
+            )
+        if not self.joints:
+            raise ModelError("joints: expected at least one joint to choose")
+
+
+@dataclass(frozen=True)
+class CycleSpec:
+    """The standard cycle [adept-cycle]_ placed in the workspace (as the study's
+    ``motion.cycle``): pick point [m], direction across, payload [kg], dwell [s], corner
+    radius [m], ambient [C]."""
+
+    start: tuple[float, float, float] = (0.40, -0.1525, -0.10)
+    direction: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    payload_kg: float = 1.0
+    dwell: float = 0.0
+    corner_radius: float = STANDARD_CORNER_RADIUS
+    ambient_c: float = 40.0
+
+    @classmethod
+    def from_any(cls, cycle: Any) -> CycleSpec:
+        """From a CycleSpec, None (the default placement) or a mapping with the study's
+        keys (``start_m``, ``direction``, ``payload_kg``, ``dwell_s``,
+        ``corner_radius_mm``, ``ambient_c``)."""
+        if isinstance(cycle, CycleSpec):
+            return cycle
+        if cycle is None:
+            return cls()
+        if hasattr(cycle, "model_dump"):
+            cycle = cycle.model_dump()
+        if not isinstance(cycle, Mapping):
+            raise ModelError(f"cycle: expected a mapping or CycleSpec, got {type(cycle).__name__}")
+        d = cls()
+        return cls(
+            start=tuple(float(v) for v in cycle.get("start_m", d.start)),
+            direction=tuple(float(v) for v in cycle.get("direction", d.direction)),
+            payload_kg=float(cycle.get("payload_kg", d.payload_kg)),
+            dwell=float(cycle.get("dwell_s", d.dwell)),
+            corner_radius=1e-3 * float(cycle.get("corner_radius_mm", 1e3 * d.corner_radius)),
+            ambient_c=float(cycle.get("ambient_c", d.ambient_c)),
+        )
+
+    def to_summary(self) -> dict[str, Any]:
+        return {
+            "kind": "standard",
+            "start_m": list(self.start),
+            "direction": list(self.direction),
+            "payload_kg": self.payload_kg,
+            "dwell_s": self.dwell,
+            "corner_radius_mm": 1e3 * self.corner_radius,
+            "ambient_c": self.ambient_c,
+        }
+
+
+@dataclass(frozen=True)
+class DrivetrainDesign:
+    """One evaluated design: mechanism parameters, parts, timing, checks."""
+
+    parameters: Mapping[str, float]
+    options: tuple[JointOption, ...]
+    cycle_time_s: float
+    sustained_cycle_time_s: float
+    moving_mass_kg: float
+    peak_joint_speed_deg_s: tuple[float, ...]
+    checks: tuple[Mapping[str, Any], ...]
+    limiting: tuple[str, ...]
+    joints: tuple[int, ...] = ()
+    method: str = "grid"
+
+    @property
+    def passed(self) -> bool:
+        return all(c["passed"] for c in self.checks) and math.isfinite(self.sustained_cycle_time_s)
+
+    @property
+    def failed(self) -> tuple[Mapping[str, Any], ...]:
+        return tuple(c for c in self.checks if not c["passed"])
+
+    def summary(self) -> dict[str, Any]:
+        def f(v: float) -> float | None:
+            return float(v) if math.isfinite(v) else None
+
+        return {
+            "cycle_time_s": f(self.cycle_time_s),
+            "sustained_cycle_time_s": f(self.sustained_cycle_time_s),
+            "moving_mass_kg": f(self.moving_mass_kg),
+            "parts": [
+                {"joint": j + 1, **dataclasses.asdict(o)} for j, o in zip(self.joints, self.options)
+            ],
+            "gear_ratios": [float(o.gear_ratio) for o in self.options],
+            "peak_joint_speed_deg_s": [float(v) for v in self.peak_joint_speed_deg_s],
+            "passed": self.passed,
+            "limiting": list(self.limiting),
+            "parameters": {k: float(v) for k, v in self.parameters.items()},
+            "checks": [_json_check(c) for c in self.checks],
+            "timing": self.method,
+        }
+
+
+def _json_check(c: Mapping[str, Any]) -> dict[str, Any]:
+    out = dict(c)
+    for k in ("value", "limit"):
+        v = float(out[k])
+        out[k] = v if math.isfinite(v) else None
+    return out
+
+
+@dataclass(frozen=True)
+class SelectionStats:
+    """How the discrete choice went."""
+
+    method: str
+    n_candidates: int
+    n_evaluated: int
+    n_pruned: int
+    options_per_joint: tuple[int, ...]
+    binding: tuple[Mapping[str, Any], ...] = ()
+    ranked: tuple[tuple[float, tuple[JointOption, ...]], ...] = ()
+    exact: bool = True
+    gap: float = 0.0
+
+
+@dataclass(frozen=True)
+class CodesignResult:
+    """Sequential against co-designed, with how the choice was made."""
+
+    cycle: Mapping[str, Any]
+    sequential: DrivetrainDesign
+    codesign: DrivetrainDesign
+    gain: float
+    method: str
+    n_candidates: int
+    n_evaluated: int
+    n_pruned: int
+    binding: tuple[Mapping[str, Any], ...] = ()
+    exact: bool = True
+    gap: float = 0.0
+
+    def to_summary(self) -> dict[str, Any]:
+        """summary.json's ``codesign`` block (issue 13's contract, plus extra keys)."""
+        return {
+            "cycle": dict(self.cycle),
+            "sequential": self.sequential.summary(),
+            "codesign": self.codesign.summary(),
+            "gain": float(self.gain) if math.isfinite(self.gain) else None,
+            "method": self.method,
+            "n_candidates": int(self.n_candidates),
+            "n_evaluated": int(self.n_evaluated),
+            "n_pruned": int(self.n_pruned),
+            "exact": bool(self.exact),
+            "gap": float(self.gap) if math.isfinite(self.gap) else None,
+            "binding": [_json_check(b) if "value" in b else dict(b) for b in self.binding],
+        }
+
+
+# --------------------------------------------------------------------------- ratios
+
+
+def _drive_group(drive: HarmonicDrive) -> tuple[Any, ...]:
+    """Drives of one size and series: the same wave generator, mass and stiffness steps."""
+    return (drive.series, round(drive.wave_generator_inertia, 12), drive.mass)
+
+
+def sold_ratios(catalog: Any, drive_name: str) -> dict[float, str]:
+    """The ratios the size and series of ``drive_name`` are sold in, ratio -> name."""
+    d = catalog.harmonic_drive(drive_name)
+    g = _drive_group(d)
+    return {
+        float(o.ratio): n
+        for n, o in sorted(catalog.parts["harmonic_drive"].items())
+        if _drive_group(o) == g
+    }
+
+
+_INTERPOLATED = (
+    "rated_torque",
+    "average_torque_limit",
+    "repeated_peak_torque",
+    "momentary_peak_torque",
+    "max_input_speed",
+    "average_input_speed_limit",
+    "stiffness_k1",
+    "stiffness_k2",
+    "stiffness_k3",
+    "hysteresis_loss",
+    "lost_motion",
+    "rated_efficiency",
+    "no_load_running_torque",
+)
+
+
+def drive_at_ratio(catalog: Any, drive_name: str, ratio: float) -> HarmonicDrive:
+    """The drive of ``drive_name``'s size at a continuous ``ratio`` (the relaxation).
+
+    Every rating (:data:`_INTERPOLATED`: torques, input speeds, stiffnesses, efficiency,
+    no-load torque) is interpolated linearly in the ratio between the two sold ratios
+    that bracket it; the wave generator's inertia and the mass are one per size. At a
+    sold ratio it is that catalogue entry's values. Outside the sold range: ModelError.
+    """
+    table = sold_ratios(catalog, drive_name)
+    rs = np.array(sorted(table))
+    r = float(ratio)
+    if r < rs[0] - 1e-9 or r > rs[-1] + 1e-9:
+        raise ModelError(
+            f"ratio: {r:g} is outside the sold range {rs[0]:g}..{rs[-1]:g} of {drive_name}"
+        )
+    r = float(np.clip(r, rs[0], rs[-1]))
+    k = int(np.clip(np.searchsorted(rs, r), 1, max(rs.size - 1, 1)))
+    if rs.size == 1:
+        return catalog.harmonic_drive(table[rs[0]])
+    lo, hi = catalog.harmonic_drive(table[rs[k - 1]]), catalog.harmonic_drive(table[rs[k]])
+    w = (r - rs[k - 1]) / (rs[k] - rs[k - 1])
+    if w <= 0.0:
+        return lo
+    if w >= 1.0:
+        return hi
+    values = {f: (1 - w) * getattr(lo, f) + w * getattr(hi, f) for f in _INTERPOLATED}
+    # keep the schema's orders exact after interpolation
+    values["break_torque_t1"] = lo.break_torque_t1
+    values["break_torque_t2"] = lo.break_torque_t2
+    return dataclasses.replace(lo, name=f"{lo.name}@{r:g}", ratio=r, **values)
+
+
+# --------------------------------------------------------------------------- options
+
+
+def _suits(motor: Any, amp: Any) -> bool:
+    """The amplifier drives this kind of motor and can deliver its continuous current."""
+    return motor.kind in amp.motor_kinds and amp.peak_current >= motor.continuous_current
+
+
+def joint_options(
+    catalog: Any, settings: CodesignSettings, ratios: Iterable[float] | None = None
+) -> list[JointOption]:
+    """Every compatible motor x harmonic drive x amplifier at the allowed ratios."""
+    allowed = tuple(float(r) for r in (settings.ratios if ratios is None else ratios))
+    motors = settings.motors or tuple(sorted(catalog.parts["motor"]))
+    drives = settings.harmonic_drives or tuple(sorted(catalog.parts["harmonic_drive"]))
+    amps = settings.amplifiers or tuple(sorted(catalog.parts["amplifier"]))
+    out = []
+    for m in motors:
+        mo = catalog.motor(m)
+        for a in amps:
+            if not _suits(mo, catalog.amplifier(a)):
+                continue
+            for d in drives:
+                r = float(catalog.harmonic_drive(d).ratio)
+                if any(abs(r - x) < 1e-9 for x in allowed):
+                    out.append(JointOption(m, d, a, r))
+    return out
+
+
+# --------------------------------------------------------------------------- context
+
+
+@dataclass(frozen=True, eq=False)
+class _Leg:
+    s: np.ndarray
+    delta: np.ndarray
+    path: Any  # PathSamples on the grid
+    a: np.ndarray  # actuator-space terms without reflected inertia, (M, n)
+    b: np.ndarray
+    c: np.ndarray
+    fine_s: np.ndarray
+    fine: tuple[np.ndarray, ...]  # a, b, c, dphi, ddphi at fine_s, actuator space
+
+
+@dataclass(frozen=True, eq=False)
+class CandidateContext:
+    """What one mechanism design on one cycle shares across drive trains.
+
+    Build with :meth:`build`. Holds the base arm carrying the payload, each leg's grid
+    samples and actuator-space dynamics terms without reflected inertia, the hold torques,
+    the catalogue and the fixed joints' hardware.
+    """
+
+    arm: Arm
+    carried: Arm
+    cycle: CycleSpec
+    catalog: Any
+    settings: CodesignSettings
+    base_hardware: tuple[JointHardware, ...]
+    legs: tuple[_Leg, ...]
+    P: np.ndarray
+    P_inv: np.ndarray
+    hold_pick: np.ndarray
+    hold_place: np.ndarray
+    parameters: Mapping[str, float] = field(default_factory=dict)
+    moving_mass_kg: float = 0.0
+
+    def __getstate__(self) -> dict[str, Any]:
+        # the Catalog's read-only views do not pickle: ship its parts as plain dicts
+        state = dict(self.__dict__)
+        cat = state["catalog"]
+        state["catalog"] = ({k: dict(v) for k, v in cat.parts.items()}, tuple(cat.files))
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        from hsarm_core.hardware import Catalog
+
+        parts, files = state["catalog"]
+        state = dict(state, catalog=Catalog(parts, files))
+        for k, v in state.items():
+            object.__setattr__(self, k, v)
+
+    @classmethod
+    def build(
+        cls,
+        arm: Arm,
+        cycle: Any,
+        catalog: Any,
+        settings: CodesignSettings,
+        base_hardware: Sequence[JointHardware],
+        *,
+        parameters: Mapping[str, float] | None = None,
+        moving_mass_kg: float = 0.0,
+        geometry: Any = None,
+    ) -> CandidateContext:
+        """Precompute the cycle's path and dynamics terms for ``arm`` (a built design).
+
+        ``geometry`` (a :class:`hsarm_core.motion.CyclePath`) can be passed when only the
+        masses changed (the path depends on the kinematics alone).
+        """
+        spec = CycleSpec.from_any(cycle)
+        hw = tuple(base_hardware)
+        if len(hw) != arm.n_joints:
+            raise ModelError(f"base_hardware: expected {arm.n_joints} JointHardware, got {len(hw)}")
+        if any(not 0 <= j < arm.n_joints for j in settings.joints):
+            raise ModelError(f"joints: expected 0-based joints below {arm.n_joints}")
+        payload = settings.payload_kg
+        geo = geometry or standard_cycle_path(arm, spec.start, spec.direction, spec.corner_radius)
+        carried = arm.with_payload(payload) if payload > 0 else arm
+        bare = carried.replace(
+            joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
+        )
+        P = np.asarray(carried.actuator_matrix, dtype=float)
+        n_grid = int(settings.n_grid)
+        s = np.linspace(0.0, 1.0, n_grid)
+        fine_s = np.linspace(0.0, 1.0, (n_grid - 1) * TRACE_DENSITY + 1)
+        legs = []
+        for path in geo.paths:
+            both = np.concatenate([s, fine_s])
+            samples = sample_path(bare, path, both)
+            a, b, c = _terms(bare, samples)
+            a, b, c = a @ P, b @ P, c @ P
+            m = s.size
+            grid = type(samples)(*(getattr(samples, f)[:m] for f in samples.__slots__))
+            fine = (a[m:], b[m:], c[m:], samples.dphi[m:], samples.ddphi[m:])
+            legs.append(_Leg(s, np.diff(s), grid, a[:m], b[:m], c[:m], fine_s, fine))
+        return cls(
+            arm=arm,
+            carried=carried,
+            cycle=spec,
+            catalog=catalog,
+            settings=settings,
+            base_hardware=hw,
+            legs=tuple(legs),
+            P=P,
+            P_inv=np.linalg.inv(P),
+            hold_pick=legs[0].c[0].copy(),
+            hold_place=legs[-1].c[0].copy() if len(legs) > 1 else legs[0].c[-1].copy(),
+            parameters=dict(parameters or {}),
+            moving_mass_kg=float(moving_mass_kg),
+        )
+
+    def hardware(
+        self, options: Sequence[JointOption], drives: Sequence[HarmonicDrive] | None = None
+    ) -> tuple[JointHardware, ...]:
+        """The arm's hardware with ``options`` on the chosen joints (``drives`` overrides
+        the drives, e.g. at a continuous ratio)."""
+        hw = list(self.base_hardware)
+        cat = self.catalog
+        for k, (j, o) in enumerate(zip(self.settings.joints, options)):
+            base = hw[j]
+            drive = drives[k] if drives is not None else cat.harmonic_drive(o.harmonic_drive)
+            hw[j] = JointHardware(
+                motor=cat.motor(o.motor),
+                drive=drive,
+                sensor=cat.sensor(o.sensor) if o.sensor else base.sensor,
+                amplifier=cat.amplifier(o.amplifier),
+                dac=base.dac,
+            )
+        return tuple(hw)
+
+
+def _terms(arm: Arm, p: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``tau = a u + b x + c`` (DH joint torques) by one batched Newton-Euler call (2.2.2)."""
+    m = p.size
+    zero = np.zeros_like(p.q)
+    tau = inverse_dynamics(
+        arm,
+        np.concatenate([p.q, p.q, p.q]),
+        np.concatenate([zero, p.dq, zero]),
+        np.concatenate([p.dq, p.ddq, zero]),
+    )
+    g = tau[2 * m :]
+    return tau[:m] - g, tau[m : 2 * m] - g, g
+
+
+# --------------------------------------------------------------------------- timing
+
+
+@dataclass(frozen=True, eq=False)
+class _LegTiming:
+    x: np.ndarray
+    u: np.ndarray
+    duration: float
+    alpha: np.ndarray
+    beta: np.ndarray
+    gamma: np.ndarray
+    lim: np.ndarray
+    labels: tuple[str, ...]
+
+
+def _voltage_joints(hw: tuple[JointHardware, ...]) -> np.ndarray:
+    """Joints whose voltage limit can bind: ``V(i(T_limit), w_max) > V_max`` of the motor's
+    own law at its current limit and fastest allowed shaft speed. Elsewhere the current
+    and speed rows imply the voltage rows (``|V| <= R_v |i| + Ke |w|``), which are left
+    out: exact, and no re-linearisation is needed for them."""
+    out = np.zeros(len(hw), dtype=bool)
+    for j, h in enumerate(hw):
+        m = h.motor
+        i_max = abs(float(m.current(h.motor_torque_limit)))
+        w_max = min(m.max_speed, h.drive.max_input_speed)
+        out[j] = float(m.voltage(i_max, w_max)) > h.amplifier.max_output_voltage
+    return out
+
+
+def _leg_rows(
+    ctx: CandidateContext,
+    leg: _Leg,
+    hw: tuple[JointHardware, ...],
+    lin: Linearisation | None,
+    keep: np.ndarray | None,
+    terms: tuple[np.ndarray, ...] | None = None,
+    which: str = "all",
+) -> tuple[list[Any], np.ndarray]:
+    """The envelope rows of ``hw`` at the leg's grid points; ``keep`` (bool per joint)
+    keeps only those joints' rows; ``which`` 'fixed' (all but the voltage rows),
+    'voltage' (those, for the joints :func:`_voltage_joints` names) or 'all'. Returns
+    the Rows and the speed cap."""
+    D = np.array([h.reflected_inertia for h in hw])
+    a, b, c = terms if terms is not None else (leg.a, leg.b, leg.c)
+    p = leg.path
+    # back to joint coordinates, as GridTerms holds them (P^T tau = tau_act)
+    ta = (a + D * p.dphi) @ ctx.P_inv
+    tb = (b + D * p.ddphi) @ ctx.P_inv
+    tc = c @ ctx.P_inv
+    grid = GridTerms(p, ta, tb, tc, ctx.P)
+    rows = []
+    cap = np.full(leg.s.size, np.inf)
+    vj = _voltage_joints(hw) if which != "fixed" else None
+    for con in envelope_constraints(hw):
+        volt = con.name == "voltage"
+        if (which == "fixed" and volt) or (which == "voltage" and not volt):
+            continue
+        if volt and not np.any(vj):
+            continue
+        if con.needs_linearisation and lin is None:
+            continue
+        r = con.rows(grid, lin)
+        sel = np.ones(r.joint.size, dtype=bool) if keep is None else keep[r.joint]
+        if volt:
+            sel &= vj[r.joint]
+        if not np.all(sel):
+            r = dataclasses.replace(
+                r,
+                alpha=r.alpha[:, sel],
+                beta=r.beta[:, sel],
+                fixed=r.fixed[:, sel],
+                limit=r.limit[:, sel],
+                joint=r.joint[sel],
+            )
+        if con.speed_only and r.joint.size:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                xb = np.where(
+                    r.beta > 0, (r.fixed + r.limit) / np.where(r.beta > 0, r.beta, 1), np.inf
+                )
+            cap = np.minimum(cap, xb.min(axis=1))
+        if r.joint.size:
+            rows.append(r)
+    return rows, cap
+
+
+def _segment(
+    rows: Sequence[Any], delta: np.ndarray, scale: np.ndarray | None = None
+) -> tuple[np.ndarray, ...]:
+    al = np.concatenate([r.alpha for r in rows], axis=1)
+    be = np.concatenate([r.beta for r in rows], axis=1)
+    fx = np.concatenate([r.fixed for r in rows], axis=1)
+    lm = np.concatenate([r.limit for r in rows], axis=1)
+    if scale is not None:
+        lm = lm * scale
+    lim = np.concatenate([lm[:-1], lm[1:]], axis=1)
+    alpha = np.concatenate([al[:-1], al[1:] + 2.0 * delta[:, None] * be[1:]], axis=1)
+    beta = np.concatenate([be[:-1], be[1:]], axis=1)
+    gamma = np.concatenate([fx[:-1], fx[1:]], axis=1) + lim
+    return alpha, beta, gamma, lim
+
+
+#: Rounds of tightening the grid's limits where the motion oversteps them in between.
+TIGHTEN_ROUNDS = 3
+#: Overstep between grid points (relative) that triggers a tightening.
+TIGHTEN_TOL = 2e-3
+
+
+def _fine_ratios(
+    ctx: CandidateContext, leg: _Leg, hw: tuple[JointHardware, ...], x: np.ndarray, u: np.ndarray
+) -> dict[str, np.ndarray]:
+    """Per segment and joint the largest ``|value| / limit`` between the grid points (the
+    fine table, 20 points per segment) of the motor current, gear torque and voltage
+    limits, each segment at its own constant ``s_ddot``: shape (N, n) each."""
+    a, b, c, dphi, ddphi = leg.fine
+    N = leg.delta.size
+    f = np.arange(leg.fine_s.size)
+    i = np.minimum(f // TRACE_DENSITY, N - 1)
+    ui = u[i]
+    xf = np.maximum(x[i] + 2.0 * ui * (leg.fine_s - leg.s[i]), 0.0)
+    D = np.array([h.reflected_inertia for h in hw])
+    Nr = np.array([h.ratio for h in hw])
+    phidd = dphi * ui[:, None] + ddphi * xf[:, None]
+    act = a * ui[:, None] + b * xf[:, None] + c + D * phidd
+    w = Nr * dphi * np.sqrt(xf)[:, None]
+    out = {k: np.zeros((N, Nr.size)) for k in ("motor_current", "drive_torque", "voltage")}
+    # segment i holds the fine points 20 i .. 20 (i + 1), both ends
+    idx = TRACE_DENSITY * np.arange(N)[:, None] + np.arange(TRACE_DENSITY + 1)[None, :]
+    for j, h in enumerate(hw):
+        tm = act[:, j] / Nr[j] + h.drive.friction_torque(w[:, j])
+        v = h.motor.voltage(h.motor.current(tm), w[:, j])
+        for name, r in (
+            ("motor_current", np.abs(tm) / h.motor_torque_limit),
+            ("drive_torque", np.abs(act[:, j] - D[j] * phidd[:, j]) / h.drive.repeated_peak_torque),
+            ("voltage", np.abs(v) / h.amplifier.max_output_voltage),
+        ):
+            out[name][:, j] = r[idx].max(axis=1)
+    return out
+
+
+def _time_leg(
+    ctx: CandidateContext,
+    leg: _Leg,
+    hw: tuple[JointHardware, ...],
+    keep: np.ndarray | None = None,
+    terms: tuple[np.ndarray, ...] | None = None,
+    tighten: bool = False,
+) -> _LegTiming:
+    """Time-optimal rest-to-rest timing of one leg on its grid (reachability, [pham2018]_),
+    the voltage rows re-linearised at the last solution until the time settles; with
+    ``tighten``, the limits of the segments where the motion oversteps them between the
+    grid points (:func:`_fine_ratios`) scaled down and the leg solved again, as
+    :func:`hsarm_core.motion.time_optimal` does (at most ``TIGHTEN_ROUNDS``)."""
+    _, cap = _leg_rows(ctx, leg, hw, None, keep, terms)
+    x_ref = cap.copy()
+    fixed, _ = _leg_rows(ctx, leg, hw, Linearisation(x_ref, cap), keep, terms, "fixed")
+    rounds_needed = bool(np.any(_voltage_joints(hw) & (True if keep is None else keep)))
+    prev_T = math.inf
+    scale = None
+    rounds_t = 0
+    tightened = not rounds_needed
+    for _ in range(MAX_ROUNDS + TIGHTEN_ROUNDS):
+        lin = Linearisation(x_ref, cap)
+        if rounds_needed:
+            rows = fixed + _leg_rows(ctx, leg, hw, lin, keep, terms, "voltage")[0]
+        else:
+            rows = fixed
+        if scale is None:
+            scale = np.ones((leg.s.size, sum(r.joint.size for r in rows)))
+        alpha, beta, gamma, lim = _segment(rows, leg.delta, scale)
+        cap_end = float(cap[-1]) if math.isfinite(cap[-1]) else 1e300
+        sol = solve_reachability(alpha, beta, gamma, leg.delta, 0.0, 0.0, cap_end)
+        sq = np.sqrt(np.maximum(sol.x, 0.0))
+        den = sq[:-1] + sq[1:]
+        if np.any(den <= 0):
+            raise Unreachable(int(np.argmax(den <= 0)), "the limits stop the motion")
+        T = float(np.sum(2.0 * leg.delta / den))
+        settled = tightened or abs(prev_T - T) <= LINEARISATION_RTOL * T
+        prev_T = T
+        x_ref = sol.x
+        if not settled:
+            continue
+        if not tighten or rounds_t >= TIGHTEN_ROUNDS:
+            break
+        ratios = _fine_ratios(ctx, leg, hw, sol.x, sol.u)
+        over = False
+        col = 0
+        for r in rows:
+            m = r.joint.size
+            if r.name in ratios:
+                rat = ratios[r.name][:, r.joint]  # (N, m)
+                bad = rat > 1.0 + TIGHTEN_TOL
+                if np.any(bad):
+                    over = True
+                    f = np.where(bad, (1.0 - 1e-4) / rat, 1.0)
+                    blk = scale[:, col : col + m]
+                    blk[:-1] = np.minimum(blk[:-1], f * blk[:-1])
+                    blk[1:] = np.minimum(blk[1:], f * blk[1:])
+            col += m
+        if not over:
+            break
+        rounds_t += 1
+        tightened = True
+    labels = sum((r.labels for r in rows), ())
+    return _LegTiming(sol.x, sol.u, T, alpha, beta, gamma, lim, labels + labels)
+
+
+# --------------------------------------------------------------------------- trace
+
+
+@dataclass(frozen=True, eq=False)
+class _Trace:
+    tau_m: np.ndarray  # motor torque (M, n)
+    drive: np.ndarray  # drive output torque
+    w: np.ndarray  # motor speed
+    current: np.ndarray
+    voltage: np.ndarray
+    qd: np.ndarray  # actuator speeds
+    hold: np.ndarray  # motor torque holding the pick point
+    duration: float
+
+
+def _sample_leg(leg: _Leg, t: _LegTiming, dt: float, t0: float) -> tuple[np.ndarray, ...]:
+    """The leg's actuator-space terms and s_dot, s_ddot at the samples in [t0, t0 + T)."""
+    sq = np.sqrt(np.maximum(t.x, 0.0))
+    times = np.concatenate([[0.0], np.cumsum(2.0 * leg.delta / (sq[:-1] + sq[1:]))])
+    k0 = math.ceil(t0 / dt - 1e-9)
+    k1 = math.ceil((t0 + times[-1]) / dt - 1e-9)
+    tt = dt * np.arange(k0, k1) - t0
+    i = np.clip(np.searchsorted(times, tt, side="right") - 1, 0, leg.delta.size - 1)
+    tau = tt - times[i]
+    u = t.u[i]
+    sd = sq[i] + u * tau
+    s = np.clip(leg.s[i] + sq[i] * tau + 0.5 * u * tau**2, 0.0, 1.0)
+    # linear interpolation of the fine tables
+    f = s * (leg.fine_s.size - 1)
+    k = np.clip(f.astype(int), 0, leg.fine_s.size - 2)
+    wt = (f - k)[:, None]
+    a, b, c, dphi, ddphi = ((1 - wt) * F[k] + wt * F[k + 1] for F in leg.fine)
+    return a, b, c, dphi, ddphi, u, sd
+
+
+def _trace(
+    ctx: CandidateContext,
+    timings: Sequence[_LegTiming],
+    hw: tuple[JointHardware, ...],
+    dt: float = TRACE_PERIOD,
+) -> _Trace:
+    """Motor torque, drive torque, speed, current and voltage over the cycle (moves and
+    the cycle's dwells), every ``dt``; as :func:`hsarm_core.motion.motor_torque_trace`."""
+    D = np.array([h.reflected_inertia for h in hw])
+    N = np.array([h.ratio for h in hw])
+    parts_act, parts_qd, parts_dd = [], [], []
+    t0 = 0.0
+    half = len(timings) // 2
+    for k, (leg, t) in enumerate(zip(ctx.legs, timings)):
+        a, b, c, dphi, ddphi, u, sd = _sample_leg(leg, t, dt, t0)
+        x = sd**2
+        phidd = dphi * u[:, None] + ddphi * x[:, None]
+        act = a * u[:, None] + b * x[:, None] + c + D * phidd
+        parts_act.append(act)
+        parts_qd.append(dphi * sd[:, None])
+        parts_dd.append(phidd)
+        t0 += t.duration
+        if k + 1 in (half, len(timings)) and ctx.cycle.dwell > 0:
+            hold = ctx.hold_place if k + 1 == half else ctx.hold_pick
+            m = math.ceil((t0 + ctx.cycle.dwell) / dt - 1e-9) - math.ceil(t0 / dt - 1e-9)
+            parts_act.append(np.repeat(hold[None], m, axis=0))
+            parts_qd.append(np.zeros((m, N.size)))
+            parts_dd.append(np.zeros((m, N.size)))
+            t0 += ctx.cycle.dwell
+    act = np.vstack(parts_act)
+    qd = np.vstack(parts_qd)
+    phidd = np.vstack(parts_dd)
+    w = N * qd
+    n = N.size
+    tau_m = np.empty_like(act)
+    cur = np.empty_like(act)
+    volt = np.empty_like(act)
+    hold = np.empty(n)
+    for j, h in enumerate(hw):
+        tau_m[:, j] = act[:, j] / N[j] + h.drive.friction_torque(w[:, j])
+        cur[:, j] = h.motor.current(tau_m[:, j])
+        volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
+        hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))
+    return _Trace(tau_m, act - D * phidd, w, cur, volt, qd, hold, t0)
+
+
+def _least_dwell(
+    h: JointHardware, tau: np.ndarray, hold: float, dt: float, allowed: float
+) -> float:
+    """The least extra dwell [s] (whole dt) holding ``hold`` after the cycle ``tau`` at
+    which joint ``h``'s RMS torque, periodic winding rise and the amplifier's RMS
+    current (against its continuous rating) are within their limits; inf if holding
+    alone is too much. All fall with the dwell (mean of a trace diluted by a smaller
+    constant)."""
+    m = h.motor
+    Tc = m.continuous_torque
+    Ic = h.amplifier.continuous_current
+    i_hold = abs(float(m.current(hold)))
+    if abs(hold) > Tc or i_hold > Ic or m.thermal_resistance * float(m.copper_loss(hold)) > allowed:
+        return math.inf
+    M = tau.size
+
+    def least(S: float, limit: float, held: float) -> int:
+        # (S + n held^2) / (M + n) <= limit^2
+        if S <= M * limit**2:
+            return 0
+        return math.ceil((S - M * limit**2) / max(limit**2 - held**2, 1e-300))
+
+    n_rms = max(
+        least(float(np.sum(tau**2)), Tc, abs(hold)),
+        least(float(np.sum(m.current(tau) ** 2)), Ic, i_hold),
+    )
+    P = m.copper_loss(tau)
+    Ph = float(m.copper_loss(hold))
+
+    def rise(n: int) -> float:
+        trace = np.concatenate([P, np.full(n, Ph)]) if n else P
+        return m.periodic_temperature_rise(trace, dt)
+
+    # mean-power lower bound (the peak rise is at least the mean's steady rise)
+    Rth = m.thermal_resistance
+    Ps = float(np.sum(P))
+    if Rth * Ps / M <= allowed:
+        n_mean = 0
+    else:
+        n_mean = math.ceil((Rth * Ps - allowed * M) / max(allowed - Rth * Ph, 1e-300))
+    lo = max(n_rms, n_mean)
+    if rise(lo) <= allowed:
+        return lo * dt
+    hi = max(2 * lo, lo + M)
+    while rise(hi) > allowed:
+        lo, hi = hi, 2 * hi
+        if hi * dt > 1e5:
+            return math.inf
+    while hi - lo > max(1, int(1e-3 * (M + hi))):
+        mid = (lo + hi) // 2
+        if rise(mid) <= allowed:
+            hi = mid
+        else:
+            lo = mid
+    return hi * dt
+
+
+def _allowed_rise(m: Any, ambient: float) -> float:
+    t_max = (
+        DEFAULT_MAX_WINDING_C if m.max_winding_temperature is None else m.max_winding_temperature
+    )
+    return t_max - ambient
+
+
+#: Overshoot between grid points allowed to the limits the grid timing holds at its
+#: points (speeds, current, voltage, gear peak): the grid solution is not tightened
+#: between points; :func:`verify_design` re-times with ``standard_cycle``, which is.
+GRID_TOLERANCE = 0.005
+_GRID_HELD = {
+    "motor_peak_torque", "motor_max_speed", "drive_repeated_peak_torque",
+    "drive_momentary_peak_torque", "drive_max_input_speed", "dac_command_torque",
+    "amplifier_peak_current", "amplifier_voltage",
+}  # fmt: skip
+
+
+def _chk(
+    name: str, joint: int, value: float, limit: float, unit: str, tol: float = 0.0
+) -> dict[str, Any]:
+    value, limit = float(value), float(limit)
+    t = tol if name in _GRID_HELD else 0.0
+    return {
+        "name": name,
+        "joint": joint,
+        "value": value,
+        "limit": limit,
+        "unit": unit,
+        "passed": bool(value <= limit * (1 + t) + 1e-12),
+    }
+
+
+_RPM = 30.0 / math.pi
+
+
+def _checks(
+    ctx: CandidateContext,
+    tr: _Trace,
+    hw: tuple[JointHardware, ...],
+    dwell: float,
+    dt: float,
+    tol: float = GRID_TOLERANCE,
+) -> list[dict[str, Any]]:
+    """Every check of validate's verdict table, on the planned cycle (move + sustained
+    dwell at the pick point): motor peak/RMS torque and speed, drive peak/momentary/
+    average torque and input speeds, the D/A command span, the amplifier's peak current,
+    voltage, continuous current and kind, the winding temperature."""
+    n_d = round(dwell / dt) if math.isfinite(dwell) else 0
+    out = []
+    for j, h in enumerate(hw):
+        k = j + 1
+        m, d, a = h.motor, h.drive, h.amplifier
+        tm = np.concatenate([tr.tau_m[:, j], np.full(n_d, tr.hold[j])])
+        td = np.abs(np.concatenate([tr.drive[:, j], np.full(n_d, ctx.hold_pick[j])]))
+        w = np.abs(np.concatenate([tr.w[:, j], np.zeros(n_d)]))
+        cur = np.concatenate([tr.current[:, j], np.full(n_d, float(m.current(tr.hold[j])))])
+        peak_d = float(np.max(td))
+        t_av = (
+            (np.sum(w * td**3) / np.sum(w)) ** (1 / 3)
+            if np.sum(w) > 0
+            else float(np.mean(td**3)) ** (1 / 3)
+        )
+        allowed = _allowed_rise(m, ctx.cycle.ambient_c)
+        rise = (
+            m.periodic_temperature_rise(m.copper_loss(tm), dt) if math.isfinite(dwell) else math.inf
+        )
+        out += [
+            _chk("motor_peak_torque", k, np.max(np.abs(tr.tau_m[:, j])), m.peak_torque, "N m", tol),
+            _chk(
+                "motor_rms_torque",
+                k,
+                math.sqrt(float(np.mean(tm**2))) if math.isfinite(dwell) else math.inf,
+                m.continuous_torque,
+                "N m",
+                tol,
+            ),
+            _chk("motor_max_speed", k, np.max(w) * _RPM, m.max_speed * _RPM, "rpm", tol),
+            _chk("drive_repeated_peak_torque", k, peak_d, d.repeated_peak_torque, "N m", tol),
+            _chk("drive_momentary_peak_torque", k, peak_d, d.momentary_peak_torque, "N m", tol),
+            _chk("drive_average_torque", k, t_av, d.average_torque_limit, "N m", tol),
+            _chk(
+                "drive_max_input_speed", k, np.max(w) * _RPM, d.max_input_speed * _RPM, "rpm", tol
+            ),
+            _chk(
+                "drive_average_input_speed",
+                k,
+                np.mean(w) * _RPM,
+                d.average_input_speed_limit * _RPM,
+                "rpm",
+                tol,
+            ),
+            _chk(
+                "dac_command_torque",
+                k,
+                np.max(np.abs(tr.tau_m[:, j])),
+                h.output_torque_limit / h.ratio,
+                "N m",
+                tol,
+            ),
+            _chk("amplifier_peak_current", k, np.max(np.abs(cur)), a.peak_current, "A", tol),
+            _chk(
+                "amplifier_voltage",
+                k,
+                np.max(np.abs(tr.voltage[:, j])),
+                a.max_output_voltage,
+                "V",
+                tol,
+            ),
+            _chk(
+                "amplifier_continuous_current",
+                k,
+                math.sqrt(float(np.mean(cur**2))),
+                a.continuous_current,
+                "A",
+                tol,
+            ),
+            _chk(
+                "amplifier_suits_motor", k, 0.0 if h.amplifier_suits_motor else 1.0, 0.0, "-", tol
+            ),
+            _chk("winding_temperature_rise", k, rise, allowed, "K", tol),
+        ]
+    return out
+
+
+def _moving_mass(ctx: CandidateContext, options: Sequence[JointOption]) -> float:
+    total = ctx.moving_mass_kg
+    for j, o in zip(ctx.settings.joints, options):
+        if j in ctx.settings.moving_mounts:
+            m = ctx.catalog.motor(o.motor).mass
+            d = ctx.catalog.harmonic_drive(o.harmonic_drive).mass
+            total += (m if m is not None else math.nan) + (d if d is not None else math.nan)
+    return total
+
+
+def _failed_design(
+    ctx: CandidateContext, options: Sequence[JointOption], name: str, joint: int, note: str
+) -> DrivetrainDesign:
+    chk = {
+        "name": name,
+        "joint": joint,
+        "value": math.inf,
+        "limit": 0.0,
+        "unit": "-",
+        "passed": False,
+        "note": note,
+    }
+    return DrivetrainDesign(
+        dict(ctx.parameters),
+        tuple(options),
+        math.inf,
+        math.inf,
+        _moving_mass(ctx, options),
+        (),
+        (chk,),
+        (f"{name} j{joint}",),
+        tuple(ctx.settings.joints),
+    )
+
+
+def _unreachable_joint(
+    ctx: CandidateContext, hw: tuple[JointHardware, ...], keep: np.ndarray | None
+) -> int:
+    """The first joint (1-based) whose rows alone (with the fixed joints') admit no motion."""
+    for j in ctx.settings.joints if keep is None else np.nonzero(keep)[0]:
+        only = np.zeros(len(hw), dtype=bool)
+        only[j] = True
+        try:
+            for leg in ctx.legs:
+                _time_leg(ctx, leg, hw, only)
+        except Unreachable:
+            return int(j) + 1
+    return int(ctx.settings.joints[0]) + 1
+
+
+def evaluate_candidate(
+    context: CandidateContext,
+    options: Sequence[JointOption],
+    parameters: Mapping[str, float] | None = None,
+    *,
+    drives: Sequence[HarmonicDrive] | None = None,
+) -> DrivetrainDesign:
+    """One candidate: the time-optimal cycle on the grid, its sustained period, the checks.
+
+    Parameters
+    ----------
+    context : CandidateContext
+    options : sequence of JointOption
+        One per ``context.settings.joints``.
+    parameters : mapping, optional
+        Reported with the design (default: the context's).
+    drives : sequence of HarmonicDrive, optional
+        Drives at continuous ratios (:func:`drive_at_ratio`) in place of the options'.
+
+    Returns
+    -------
+    DrivetrainDesign
+        ``sustained_cycle_time_s = inf`` and a failed check naming the joint when the
+        path cannot be traversed or no dwell makes the cycle sustainable.
+    """
+    ctx = context
+    options = tuple(options)
+    if len(options) != len(ctx.settings.joints):
+        raise ModelError(f"options: expected {len(ctx.settings.joints)}, got {len(options)}")
+    hw = ctx.hardware(options, drives)
+    try:
+        timings = [_time_leg(ctx, leg, hw, tighten=True) for leg in ctx.legs]
+    except Unreachable:
+        j = _unreachable_joint(ctx, hw, None)
+        return _failed_design(
+            ctx,
+            options,
+            "path_unreachable",
+            j,
+            "the joint's limits admit no motion on the cycle's path",
+        )
+    dt = TRACE_PERIOD
+    tr = _trace(ctx, timings, hw, dt)
+    T = tr.duration
+    dwell = 0.0
+    limiting: list[str] = []
+    for j, h in enumerate(hw):
+        dj = _least_dwell(
+            h, tr.tau_m[:, j], tr.hold[j], dt, _allowed_rise(h.motor, ctx.cycle.ambient_c)
+        )
+        if dj > dwell + 1e-12:
+            dwell, limiting = dj, [f"sustained j{j + 1}"]
+    sustained = T + dwell if math.isfinite(dwell) else math.inf
+    checks = _checks(ctx, tr, hw, dwell, dt)
+    failed = [f"{c['name']} j{c['joint']}" for c in checks if not c["passed"]]
+    active = _active_share(timings)
+    peak = tuple(float(np.max(np.abs(tr.qd[:, j]))) * 180 / math.pi for j in range(len(hw)))
+    return DrivetrainDesign(
+        parameters=dict(ctx.parameters if parameters is None else parameters),
+        options=options,
+        cycle_time_s=T,
+        sustained_cycle_time_s=sustained,
+        moving_mass_kg=_moving_mass(ctx, options),
+        peak_joint_speed_deg_s=peak,
+        checks=tuple(checks),
+        limiting=tuple(failed or limiting or active),
+        joints=tuple(ctx.settings.joints),
+    )
+
+
+def _active_share(timings: Sequence[_LegTiming]) -> list[str]:
+    """The limit active over most of the moving time."""
+    share: dict[str, float] = {}
+    for t in timings:
+        slack = (t.gamma - t.alpha * t.u[:, None] - t.beta * t.x[:-1, None]) / np.where(
+            t.lim != 0, np.abs(t.lim), 1.0
+        )
+        k = np.argmin(slack, axis=1)
+        for lab in (t.labels[i] for i in k):
+            share[lab] = share.get(lab, 0.0) + 1.0
+    return [max(share, key=share.get)] if share else []
+
+
+def _objective(settings: CodesignSettings, design: DrivetrainDesign) -> float:
+    if not design.passed:
+        return math.inf
+    if settings.objective == "sustained_cycle_time":
+        return design.sustained_cycle_time_s
+    if settings.objective == "moving_mass":
+        return design.moving_mass_kg
+    wt, wm = settings.weights
+    return wt * design.sustained_cycle_time_s + wm * design.moving_mass_kg
+
+
+# --------------------------------------------------------------------------- selection
+
+
+def _relaxed_bound(ctx: CandidateContext, j_pos: int, option: JointOption) -> tuple[float, str]:
+    """Cycle time with only this joint's limits (and the fixed joints'): a lower bound of
+    every combination holding the option. inf (with the reason) if none can hold it."""
+    j = ctx.settings.joints[j_pos]
+    opts = [option] * len(ctx.settings.joints)
+    hw = ctx.hardware(opts)
+    h = hw[j]
+    allowed = _allowed_rise(h.motor, ctx.cycle.ambient_c)
+    for hold in (ctx.hold_pick, ctx.hold_place):
+        tm = hold[j] / h.ratio + float(h.drive.friction_torque(0.0))
+        if (
+            abs(tm) > h.motor.continuous_torque
+            or h.motor.thermal_resistance * float(h.motor.copper_loss(tm)) > allowed
+        ):
+            return math.inf, "motor_rms_torque"
+        if abs(hold[j]) > h.drive.repeated_peak_torque:
+            return math.inf, "drive_repeated_peak_torque"
+    keep = np.ones(len(hw), dtype=bool)
+    keep[list(ctx.settings.joints)] = False
+    keep[j] = True
+    try:
+        T = sum(_time_leg(ctx, leg, hw, keep).duration for leg in ctx.legs)
+    except Unreachable:
+        return math.inf, "path_unreachable"
+    return T + 2 * ctx.cycle.dwell, ""
+
+
+def _bound_chunk(
+    ctx: CandidateContext, items: Sequence[tuple[int, JointOption]]
+) -> list[tuple[float, str]]:
+    """The bounds of a chunk of (joint position, option): one task per chunk, so the
+    context travels once per chunk to a worker process."""
+    return [_relaxed_bound(ctx, jp, o) for jp, o in items]
+
+
+def evaluate_chunk(
+    ctx: CandidateContext, combos: Sequence[Sequence[JointOption]]
+) -> list[DrivetrainDesign]:
+    """:func:`evaluate_candidate` of each combination (one executor task)."""
+    return [evaluate_candidate(ctx, c) for c in combos]
+
+
+def chunked_map(
+    map_fn: Callable[..., Iterable[Any]],
+    fn: Callable[..., list[Any]],
+    ctx: CandidateContext,
+    items: Sequence[Any],
+    chunk: int,
+) -> list[Any]:
+    """``fn(ctx, chunk)`` over ``items`` cut into chunks, through ``map_fn`` (builtin map
+    semantics: ``map_fn(fn, ctxs, chunks)``), flattened in order."""
+    parts = [list(items[k : k + chunk]) for k in range(0, len(items), max(1, chunk))]
+    if not parts:
+        return []
+    return [r for out in map_fn(fn, [ctx] * len(parts), parts) for r in out]
+
+
+def _option_mass(ctx: CandidateContext, j: int, o: JointOption) -> float:
+    if j not in ctx.settings.moving_mounts:
+        return 0.0
+    m = ctx.catalog.motor(o.motor).mass
+    d = ctx.catalog.harmonic_drive(o.harmonic_drive).mass
+    return (m if m is not None else math.nan) + (d if d is not None else math.nan)
+
+
+def select_parts(
+    context: CandidateContext,
+    settings: CodesignSettings | None = None,
+    *,
+    options: Sequence[Sequence[JointOption]] | None = None,
+    map: Callable[..., Iterable[Any]] = map,
+    keep_ranked: int = 0,
+    bound_cache: dict[tuple[int, JointOption], tuple[float, str]] | None = None,
+) -> tuple[DrivetrainDesign, SelectionStats]:
+    """The exact discrete choice: the best combination of per-joint options that passes
+    every check, by branch-and-bound (module notes).
+
+    Parameters
+    ----------
+    context : CandidateContext
+    settings : CodesignSettings, optional
+        Default: the context's.
+    options : sequence (per chosen joint) of sequences of JointOption, optional
+        Default: :func:`joint_options` of the catalogue.
+    map : callable
+        ``map(fn, iterable)`` for the per-option bounds and the leaf batches (a process
+        or Dask executor's map); the result does not depend on it.
+    keep_ranked : int
+        Also return the best ``keep_ranked`` passing combinations (``stats.ranked``).
+    bound_cache : dict, optional
+        ``(joint position, option) -> bound`` shared between selections on the same
+        context (filled here).
+
+    Returns
+    -------
+    (DrivetrainDesign, SelectionStats)
+        The best design; when nothing passes, the least-failing evaluated one and
+        ``stats.binding`` naming per joint the check that binds.
+    """
+    ctx = context
+    st = settings or ctx.settings
+    if st is not ctx.settings:
+        ctx = dataclasses.replace(ctx, settings=st)
+    J = len(st.joints)
+    per_joint = [
+        list(o) for o in (options if options is not None else [joint_options(ctx.catalog, st)] * J)
+    ]
+    counts = tuple(len(o) for o in per_joint)
+    n_candidates = int(np.prod(counts)) if counts else 0
+    tasks = [(jp, o) for jp in range(J) for o in per_joint[jp]]
+    cache = {} if bound_cache is None else bound_cache
+    todo = [t for t in tasks if t not in cache]
+    cache.update(zip(todo, chunked_map(map, _bound_chunk, ctx, todo, st.batch)))
+    results = [cache[t] for t in tasks]
+    bounds: list[list[tuple[float, float, int, JointOption]]] = []
+    reasons: list[dict[str, int]] = []
+    it = iter(results)
+    for jp in range(J):
+        rows, why = [], {}
+        for idx, o in enumerate(per_joint[jp]):
+            T, r = next(it)
+            if math.isfinite(T):
+                rows.append((T, _option_mass(ctx, st.joints[jp], o), idx, o))
+            else:
+                why[r] = why.get(r, 0) + 1
+        rows.sort(
+            key=lambda r: (
+                (r[0], r[1], r[2]) if st.objective != "moving_mass" else (r[1], r[0], r[2])
+            )
+        )
+        bounds.append(rows)
+        reasons.append(why)
+    wt, wm = (
+        (1.0, 0.0)
+        if st.objective == "sustained_cycle_time"
+        else ((0.0, 1.0) if st.objective == "moving_mass" else st.weights)
+    )
+    base_mass = ctx.moving_mass_kg
+
+    def lower(prefix: Sequence[tuple[float, float, int, JointOption]], depth: int) -> float:
+        t = max(
+            [p[0] for p in prefix]
+            + [min((r[0] for r in bounds[k]), default=math.inf) for k in range(depth, J)]
+        )
+        m = (
+            base_mass
+            + sum(p[1] for p in prefix)
+            + sum(min((r[1] for r in bounds[k]), default=math.inf) for k in range(depth, J))
+        )
+        return (wt * t if wt else 0.0) + (wm * m if wm else 0.0)
+
+    best: DrivetrainDesign | None = None
+    best_key = (math.inf, ())
+    least_bad: DrivetrainDesign | None = None
+    least_bad_key = (math.inf, math.inf)
+    ranked: list[tuple[float, tuple[int, ...], tuple[JointOption, ...]]] = []
+    n_eval = 0
+    worst: dict[int, dict[str, Any]] = {}
+
+    def consider(keys: list[tuple[int, ...]], combos: list[tuple[JointOption, ...]]) -> None:
+        nonlocal best, best_key, least_bad, least_bad_key, n_eval
+        designs = chunked_map(map, evaluate_chunk, ctx, combos, max(1, math.ceil(len(combos) / 8)))
+        n_eval += len(designs)
+        for key, d in zip(keys, designs):
+            f = _objective(st, d)
+            if math.isfinite(f):
+                if (f, key) < best_key:
+                    best, best_key = d, (f, key)
+                if keep_ranked:
+                    ranked.append((f, key, d.options))
+            else:
+                fails = d.failed
+                badness = (len(fails), sum(_violation(c) for c in fails))
+                if badness < least_bad_key:
+                    least_bad, least_bad_key = d, badness
+                for c in fails:
+                    cur = worst.get(c["joint"])
+                    if cur is None or _violation(c) < _violation(cur):
+                        worst[c["joint"]] = dict(c)
+
+    def threshold() -> float:
+        if keep_ranked and len(ranked) >= keep_ranked:
+            return sorted(r[0] for r in ranked)[keep_ranked - 1]
+        if keep_ranked:
+            return math.inf
+        return best_key[0]
+
+    def dfs(prefix: list[tuple[float, float, int, JointOption]], depth: int) -> None:
+        if depth == J - 1:
+            leaves = [r for r in bounds[depth] if lower([*prefix, r], J) < threshold()]
+            for k in range(0, len(leaves), st.batch):
+                chunk = [
+                    r for r in leaves[k : k + st.batch] if lower([*prefix, r], J) < threshold()
+                ]
+                if not chunk:
+                    break
+                consider(
+                    [tuple(p[2] for p in [*prefix, r]) for r in chunk],
+                    [tuple(p[3] for p in [*prefix, r]) for r in chunk],
+                )
+            return
+        for r in bounds[depth]:
+            if lower([*prefix, r], depth + 1) >= threshold():
+                if st.objective == "sustained_cycle_time":
+                    break  # sorted by the bound: the rest are no better
+                continue
+            dfs([*prefix, r], depth + 1)
+
+    stopped_at = -math.inf  # the bound where a capped search stopped
+
+    def best_first() -> None:
+        """Combinations in increasing order of their bound (the bound is monotone in each
+        joint's sorted index: the max of the times, or the sum of the masses), ``batch``
+        at a time; stops when the next bound is not below the incumbent (exact) or at
+        ``max_evaluations``."""
+        nonlocal stopped_at
+        start = (0,) * J
+        heap = [(lower([bounds[k][0] for k in range(J)], J), start)]
+        seen = {start}
+        while heap:
+            batch: list[tuple[int, ...]] = []
+            while heap and len(batch) < st.batch:
+                b, idx = heap[0]
+                if b >= threshold():
+                    heap.clear()
+                    break
+                heapq.heappop(heap)
+                batch.append(idx)
+                for k in range(J):
+                    if idx[k] + 1 < len(bounds[k]):
+                        nxt = (*idx[:k], idx[k] + 1, *idx[k + 1 :])
+                        if nxt not in seen:
+                            seen.add(nxt)
+                            heapq.heappush(
+                                heap, (lower([bounds[m][nxt[m]] for m in range(J)], J), nxt)
+                            )
+            if not batch:
+                return
+            if n_eval + len(batch) > st.max_evaluations:
+                stopped_at = lower([bounds[m][batch[0][m]] for m in range(J)], J)
+                return
+            rows = [[bounds[m][idx[m]] for m in range(J)] for idx in batch]
+            consider(
+                [tuple(r[2] for r in row) for row in rows],
+                [tuple(r[3] for r in row) for row in rows],
+            )
+
+    if all(bounds):
+        if st.objective == "weighted":
+            dfs([], 0)
+        else:
+            best_first()
+    exact = stopped_at == -math.inf
+    gap = 0.0 if exact else max(best_key[0] - stopped_at, 0.0)
+    method = (
+        "branch-and-bound over the joints (best first for the time or mass objective, "
+        "depth first for the weighted one; options sorted by their bound); "
+        "bound of an option: the time-optimal cycle time with that joint's limits and the "
+        "fixed joints' only, a lower bound of the sustained cycle time of every combination "
+        "holding it (fewer rows never lengthen a time-optimal time; a sustained cycle is "
+        "never shorter than the cycle); moving mass summed exactly; a branch is dropped "
+        "only if its bound is not below the incumbent, so the optimum is the brute-force one"
+    )
+    binding: list[dict[str, Any]] = []
+    if best is None:
+        for jp, j in enumerate(st.joints):
+            w = worst.get(j + 1)
+            if w is not None:
+                binding.append({"joint": j + 1, **{k: v for k, v in w.items() if k != "joint"}})
+            else:
+                why = reasons[jp]
+                name = max(why, key=why.get) if why else "none_evaluated"
+                binding.append(
+                    {
+                        "joint": j + 1,
+                        "name": name,
+                        "options_failing": int(sum(why.values())),
+                        "passed": False,
+                    }
+                )
+        if least_bad is None:
+            opts = tuple(per_joint[jp][0] for jp in range(J)) if all(per_joint) else ()
+            least_bad = (
+                _failed_design(
+                    ctx,
+                    opts,
+                    binding[0]["name"] if binding else "none",
+                    binding[0]["joint"] if binding else 0,
+                    "no option passes alone",
+                )
+                if opts
+                else None
+            )
+    chosen = best if best is not None else least_bad
+    if chosen is None:
+        raise ModelError("options: no part of the catalogue fits the chosen joints")
+    ranked.sort(key=lambda r: (r[0], r[1]))
+    stats = SelectionStats(
+        method=method,
+        n_candidates=n_candidates,
+        n_evaluated=n_eval,
+        n_pruned=n_candidates - n_eval,
+        options_per_joint=counts,
+        binding=tuple(binding),
+        ranked=tuple((f, o) for f, _, o in ranked[: keep_ranked or 0]),
+        exact=exact,
+        gap=gap,
+    )
+    return chosen, stats
+
+
+def _violation(c: Mapping[str, Any]) -> float:
+    v, lim = float(c["value"]), float(c["limit"])
+    if not math.isfinite(v):
+        return math.inf
+    return (v - lim) / abs(lim) if lim else v
+
+
+# --------------------------------------------------------------------------- gradient
+
+
+def _multipliers(
+    timings: Sequence[_LegTiming], ctx: CandidateContext
+) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray], float]:
+    """The discretised time-optimal program solved as the convex program it is, with its
+    multipliers: per leg ``(lambda, x, u)`` and the total move time.
+
+    In ``x_1 .. x_{N-1}`` (``x_0 = x_N = 0``) it minimises the convex
+    ``T(x) = sum 2 d_i / (sqrt x_i + sqrt x_{i+1})`` subject to the rows
+    ``alpha (x_{i+1} - x_i) / (2 d_i) + beta x_i <= gamma``, linear in ``x`` (the rows of
+    the reachability solve, the voltage rows linearised at its solution). Solved by
+    cvxpy/Clarabel; ``lambda`` are the rows' dual values (KKT:
+    ``grad T + G^T lambda = 0``), shaped as the leg's rows. The reachability pass's greedy
+    profile is not always this program's optimum: where a row bounds ``x_i`` and
+    ``x_{i+1}`` from above together (a positive ``beta - alpha / (2 d)``), going as fast
+    as possible early can force a near-stop later; the convex program is the reference
+    the gradient is exact for.
+    """
+    import cvxpy as cp
+
+    lams, xs, us = [], [], []
+    total = 0.0
+    for leg, t in zip(ctx.legs, timings):
+        d = leg.delta
+        N = d.size
+        m = t.alpha.shape[1]
+        ii = np.repeat(np.arange(N), m)
+        al, be, ga = t.alpha.ravel(), t.beta.ravel(), t.gamma.ravel()
+        c0 = be - al / (2 * d[ii])  # coefficient of x_i
+        c1 = al / (2 * d[ii])  # coefficient of x_{i+1}
+        sc = np.maximum(np.maximum(np.abs(c0), np.abs(c1)), 1e-12)
+        # rows that cannot bind below 10x the reachability profile's largest x are left
+        # out (for the solver's scaling); the result is checked against that box
+        x_box = 10.0 * float(np.max(t.x)) + 1.0
+        ok = np.isfinite(ga) & ((np.abs(c0) + np.abs(c1)) > 0)
+        ok &= ga / sc < x_box * (np.maximum(c0, 0) + np.maximum(c1, 0)) / sc + 1e-9
+        rows = np.nonzero(ok)[0]
+        A = np.zeros((rows.size, N + 1))
+        A[np.arange(rows.size), ii[rows]] += c0[rows] / sc[rows]
+        A[np.arange(rows.size), ii[rows] + 1] += c1[rows] / sc[rows]
+        b = ga[rows] / sc[rows]
+        x = cp.Variable(N - 1, nonneg=True)
+        r = cp.sqrt(x)
+        obj = 2 * d[0] * cp.inv_pos(r[0]) + 2 * d[-1] * cp.inv_pos(r[-1])
+        obj = obj + cp.sum(cp.multiply(2 * d[1:-1], cp.inv_pos(r[:-1] + r[1:])))
+        con = A[:, 1:N] @ x <= b
+        prob = cp.Problem(cp.Minimize(obj), [con, x <= x_box])
+        prob.solve(solver=cp.CLARABEL)
+        if prob.status not in ("optimal", "optimal_inaccurate") or np.max(x.value) > 0.99 * x_box:
+            raise Unreachable(0, f"the convex time-optimal program: {prob.status}")
+        xv = np.r_[0.0, np.maximum(x.value, 0.0), 0.0]
+        lam = np.zeros(t.alpha.size)
+        lam[rows] = np.asarray(con.dual_value) / sc[rows]
+        lams.append(lam.reshape(t.alpha.shape))
+        xs.append(xv)
+        us.append(np.diff(xv) / (2 * d))
+        sq = np.sqrt(xv)
+        total += float(np.sum(2 * d / (sq[:-1] + sq[1:])))
+    return lams, xs, us, total
+
+
+def cycle_time_gradient(
+    context: CandidateContext,
+    options: Sequence[JointOption],
+    *,
+    ratios: Sequence[float] | None = None,
+    problem: Any = None,
+    parameters: Mapping[str, float] | None = None,
+    variables: Sequence[str] = (),
+    base_arm: Arm | None = None,
+    step: float = 1e-6,
+) -> tuple[float, np.ndarray]:
+    """The move time of the cycle and its gradient by the envelope theorem.
+
+    With ``lambda`` the multipliers of the time-optimal program (:func:`_multipliers`),
+    ``dT/dtheta = sum lambda_r d g_r / d theta`` at the optimum, ``g_r = alpha u + beta x -
+    gamma`` the rows. Only the rows' coefficients are differentiated (by central
+    differences of the dynamics terms and the drive laws at fixed path samples, not the
+    time-optimal chain).
+
+    Parameters
+    ----------
+    context : CandidateContext
+        Of the mechanism at ``parameters``.
+    options : sequence of JointOption
+    ratios : sequence of float, optional
+        Continuous ratio per chosen joint (:func:`drive_at_ratio`); default the options'.
+    problem, parameters, variables, base_arm
+        With ``variables`` (names of the design problem's variables), their derivatives
+        too: the arm is rebuilt by :func:`design.handoff.design_to_arm` from
+        ``problem.parameters`` at each perturbed value.
+
+    Returns
+    -------
+    (T, grad)
+        ``T`` the move time of the legs by the convex program (:func:`_multipliers`) [s]; ``grad`` over ``(*variables, *ratios)``.
+    """
+    ctx = context
+    ratios = tuple(float(o.gear_ratio) for o in options) if ratios is None else tuple(ratios)
+
+    def drives_at(rs: Sequence[float]) -> list[HarmonicDrive]:
+        return [drive_at_ratio(ctx.catalog, o.harmonic_drive, r) for o, r in zip(options, rs)]
+
+    hw = ctx.hardware(options, drives_at(ratios))
+    timings = [_time_leg(ctx, leg, hw) for leg in ctx.legs]
+    lam, xs, us, T = _multipliers(timings, ctx)
+    x_refs = [t.x for t in timings]
+
+    def rows_g(
+        hw_: tuple[JointHardware, ...], terms: Sequence[tuple[np.ndarray, ...]] | None
+    ) -> list[np.ndarray]:
+        out = []
+        for k, leg in enumerate(ctx.legs):
+            _, cap = _leg_rows(ctx, leg, hw_, None, None, None if terms is None else terms[k])
+            lin = Linearisation(x_refs[k], cap)
+            rows, _ = _leg_rows(ctx, leg, hw_, lin, None, None if terms is None else terms[k])
+            alpha, beta, gamma, _ = _segment(rows, leg.delta)
+            out.append(alpha * us[k][:, None] + beta * xs[k][:-1, None] - gamma)
+        return out
+
+    grad = []
+    if variables:
+        from .handoff import design_to_arm
+
+        base = dict(parameters or ctx.parameters)
+        for v in variables:
+            gs = []
+            for sgn in (1.0, -1.0):
+                p = dict(base)
+                h = step * max(1.0, abs(p[v]))
+                p[v] = p[v] + sgn * h
+                full = {
+                    k: float(x)
+                    for k, x in problem.parameters(
+                        {n: p[n] for n in problem.variable_names}
+                    ).items()
+                }
+                arm = design_to_arm(base_arm, problem.mechanism, full)
+                carried = (
+                    arm.with_payload(ctx.settings.payload_kg)
+                    if ctx.settings.payload_kg > 0
+                    else arm
+                )
+                bare = carried.replace(
+                    joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
+                )
+                terms = [tuple(t @ ctx.P for t in _terms(bare, leg.path)) for leg in ctx.legs]
+                gs.append((rows_g(hw, terms), h))
+            (gp, h), (gm, _) = gs
+            grad.append(sum(float(np.sum(lk * (a - b))) for lk, a, b in zip(lam, gp, gm)) / (2 * h))
+    for k in range(len(ratios)):
+        gs = []
+        for sgn in (1.0, -1.0):
+            rs = list(ratios)
+            lo, hi = (
+                min(sold_ratios(ctx.catalog, options[k].harmonic_drive)),
+                max(sold_ratios(ctx.catalog, options[k].harmonic_drive)),
+            )
+            h = step * max(1.0, rs[k])
+            rs[k] = float(np.clip(rs[k] + sgn * h, lo, hi))
+            gs.append((rows_g(ctx.hardware(options, drives_at(rs)), None), rs[k]))
+        (gp, rp), (gm, rm) = gs
+        grad.append(
+            sum(float(np.sum(lk * (a - b))) for lk, a, b in zip(lam, gp, gm)) / (rp - rm)
+            if rp != rm
+            else 0.0
+        )
+    return T, np.array(grad)
+
+
+# --------------------------------------------------------------------------- verify
+
+
+def verify_design(
+    context: CandidateContext,
+    options: Sequence[JointOption],
+    *,
+    n_grid: int | None = None,
+) -> DrivetrainDesign:
+    """A candidate re-timed by the project's peer: :func:`hsarm_core.motion.standard_cycle`
+    (the limits checked at 20 points per segment and tightened) and
+    :func:`hsarm_core.motion.sustained_cycle`; the checks strict (no grid tolerance) on
+    its trajectory sampled every 1 ms, the sustained dwell at the pick point."""
+    from hsarm_core.dynamics import joint_to_actuator
+    from hsarm_core.hardware import apply_hardware
+
+    ctx = context
+    options = tuple(options)
+    hw = ctx.hardware(options)
+    spec = ctx.cycle
+    try:
+        timing = standard_cycle(
+            ctx.arm, spec.start, spec.direction, hardware=hw, payload_kg=ctx.settings.payload_kg,
+            corner_radius=spec.corner_radius, dwell=spec.dwell, n_grid=int(n_grid or ctx.settings.n_grid),
+        )  # fmt: skip
+    except ModelError as exc:
+        return _failed_design(
+            ctx, options, "path_unreachable", _unreachable_joint(ctx, hw, None), str(exc)
+        )
+    try:
+        sus = sustained_cycle(
+            timing.arm, timing.trajectory, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c
+        )
+        dwell, limiting = sus.dwell, list(sus.limiting)
+    except HardwareLimitExceeded as exc:
+        thermal_cycle(timing.arm, timing.trajectory, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c)
+        dwell, limiting = math.inf, [str(exc)]
+    traj = timing.trajectory
+    steps = max(1, math.ceil(traj.duration / TRACE_PERIOD - 1e-9))
+    q, qd, qdd = traj.evaluate(TRACE_PERIOD * np.arange(steps))
+    arm_hw = apply_hardware(timing.arm, hw)
+    act = inverse_dynamics(arm_hw, q, qd, qdd, coordinates="actuator")
+    zero = joint_to_actuator(timing.arm, np.zeros(timing.arm.n_joints))
+    phid = joint_to_actuator(timing.arm, qd) - zero
+    phidd = joint_to_actuator(timing.arm, qdd) - zero
+    D = np.array([h.reflected_inertia for h in hw])
+    N = np.array([h.ratio for h in hw])
+    w = N * phid
+    tau_m, cur, volt = (np.empty_like(act) for _ in range(3))
+    hold = np.empty(N.size)
+    for j, h in enumerate(hw):
+        tau_m[:, j] = act[:, j] / N[j] + h.drive.friction_torque(w[:, j])
+        cur[:, j] = h.motor.current(tau_m[:, j])
+        volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
+        hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))
+    tr = _Trace(tau_m, act - D * phidd, w, cur, volt, phid, hold, traj.duration)
+    checks = _checks(ctx, tr, hw, dwell, TRACE_PERIOD, tol=0.0)
+    failed = [f"{c['name']} j{c['joint']}" for c in checks if not c["passed"]]
+    return DrivetrainDesign(
+        parameters=dict(ctx.parameters),
+        options=options,
+        cycle_time_s=timing.cycle_time,
+        sustained_cycle_time_s=timing.cycle_time + dwell,
+        moving_mass_kg=_moving_mass(ctx, options),
+        peak_joint_speed_deg_s=tuple(
+            float(v) for v in np.max(np.abs(phid), axis=0) * 180 / math.pi
+        ),
+        checks=tuple(checks),
+        limiting=tuple(failed or limiting or [s[4] for s in timing.active_spans()][:1]),
+        joints=tuple(ctx.settings.joints),
+        method="standard_cycle",
+    )
+
+
+# --------------------------------------------------------------------------- co-design
+
+
+def _mechanism(
+    problem: Any, base_arm: Arm, values: Mapping[str, float]
+) -> tuple[dict[str, float], Arm, float]:
+    """Full parameters, the built arm and the moving mass of the design problem's variables."""
+    from .handoff import design_to_arm
+
+    full = {
+        k: float(v)
+        for k, v in problem.parameters(
+            {n: float(values[n]) for n in problem.variable_names}
+        ).items()
+    }
+    arm = design_to_arm(base_arm, problem.mechanism, full)
+    mass = float(problem.evaluate(full)["objectives"]["moving_mass"])
+    return full, arm, mass
+
+
+def _context(
+    problem: Any,
+    base_arm: Arm,
+    values: Mapping[str, float],
+    cycle: CycleSpec,
+    catalog: Any,
+    settings: CodesignSettings,
+    base_hardware: Sequence[JointHardware],
+) -> CandidateContext:
+    full, arm, mass = _mechanism(problem, base_arm, values)
+    return CandidateContext.build(
+        arm, cycle, catalog, settings, base_hardware, parameters=full, moving_mass_kg=mass
+    )
+
+
+def _continuous(
+    problem: Any,
+    base_arm: Arm,
+    start: Mapping[str, float],
+    options: tuple[JointOption, ...],
+    cycle: CycleSpec,
+    catalog: Any,
+    settings: CodesignSettings,
+    base_hardware: Sequence[JointHardware],
+    mass_cap: float,
+) -> tuple[dict[str, float], tuple[float, ...], float]:
+    """Mechanism variables and relaxed ratios for ``options``' parts by SLSQP on the move
+    time, its gradient by :func:`cycle_time_gradient`; the design problem's constraints
+    and the moving mass at most ``mass_cap``. Returns the variables, ratios and time."""
+    from scipy.optimize import minimize
+
+    names = list(problem.variable_names)
+    lo_v, hi_v, _ = problem.effective_bounds()
+    r_lo = [min(sold_ratios(catalog, o.harmonic_drive)) for o in options]
+    r_hi = [max(sold_ratios(catalog, o.harmonic_drive)) for o in options]
+    lo = np.r_[lo_v, r_lo]
+    hi = np.r_[hi_v, r_hi]
+    span = np.where(hi > lo, hi - lo, 1.0)
+    z0 = (np.r_[[float(start[n]) for n in names], [o.gear_ratio for o in options]] - lo) / span
+    cache: dict[bytes, tuple[float, np.ndarray]] = {}
+
+    def split(z: np.ndarray) -> tuple[dict[str, float], list[float]]:
+        v = lo + np.clip(z, 0, 1) * span
+        return dict(zip(names, v[: len(names)])), list(v[len(names) :])
+
+    def f(z: np.ndarray) -> tuple[float, np.ndarray]:
+        key = np.round(z, 12).tobytes()
+        if key not in cache:
+            vals, rs = split(z)
+            try:
+                ctx = _context(problem, base_arm, vals, cycle, catalog, settings, base_hardware)
+                T, g = cycle_time_gradient(
+                    ctx, options, ratios=rs, problem=problem, parameters=vals,
+                    variables=names, base_arm=base_arm,
+                )  # fmt: skip
+                cache[key] = (T, g * span)
+            except (Unreachable, ModelError):
+                cache[key] = (1e3, np.zeros_like(z))
+        return cache[key]
+
+    def cons_values(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        vals, _ = split(z)
+        ev = problem.evaluate(vals)
+        ineq, eq = [mass_cap - ev["objectives"]["moving_mass"]], []
+        for k, c in ev["constraints"].items():
+            if k.startswith("bounds."):
+                continue
+            v, b = c["value"], c["bound"]
+            if c["relation"] == "<=":
+                ineq.append(b - v)
+            elif c["relation"] == ">=":
+                ineq.append(v - b)
+            else:
+                eq.append(v - b)
+        return np.array(ineq), np.array(eq)
+
+    constraints = [{"type": "ineq", "fun": lambda z: cons_values(z)[0]}]
+    if cons_values(z0)[1].size:
+        constraints.append({"type": "eq", "fun": lambda z: cons_values(z)[1]})
+    res = minimize(
+        lambda z: f(z)[0], z0, jac=lambda z: f(z)[1], method="SLSQP",
+        bounds=[(0.0, 1.0)] * z0.size, constraints=constraints,
+        options={"maxiter": settings.max_iter, "ftol": 1e-6},
+    )  # fmt: skip
+    z = res.x if f(res.x)[0] <= f(z0)[0] and np.all(cons_values(res.x)[0] >= -1e-6) else z0
+    vals, rs = split(z)
+    return vals, tuple(rs), f(z)[0]
+
+
+def codesign(
+    problem: Any,
+    arm: Arm,
+    catalog: Any,
+    cycle: Any,
+    settings: CodesignSettings,
+    *,
+    base_hardware: Sequence[JointHardware],
+    map: Callable[..., Iterable[Any]] = map,
+    parameters: Mapping[str, float] | None = None,
+) -> CodesignResult:
+    """Sequential against co-designed drive train and mechanism for the standard cycle.
+
+    Parameters
+    ----------
+    problem : design.DesignProblem
+        The study's mechanism design problem (the source's objectives).
+    arm : Arm
+        The base arm (``design_to_arm`` builds each design on it).
+    catalog : hsarm_core.hardware.Catalog
+    cycle : CycleSpec, mapping (the study's ``motion.cycle`` keys) or None
+    settings : CodesignSettings
+    base_hardware : sequence of JointHardware
+        The study's per joint: the joints not chosen keep it; sensors and D/A from it.
+    map : callable
+        An executor's map (in-process, processes, Dask): results do not depend on it.
+    parameters : mapping, optional
+        The design problem's solved optimum (the sequential mechanism); solved here by
+        :func:`design.solvers.solve_ipopt` if not given.
+
+    Returns
+    -------
+    CodesignResult
+        Both designs re-timed and checked by :func:`verify_design`.
+
+    Notes
+    -----
+    Sequential: that mechanism, parts by the exact selection restricted to
+    ``settings.sequential_ratios`` (the source's 1:100), the time-optimal cycle.
+    Co-design: the exact selection over every allowed ratio at that mechanism; from its
+    best ``n_outer`` part sets, the mechanism variables and continuous ratios by
+    :func:`_continuous` (moving mass capped at the sequential's); at the best mechanism
+    found, the exact selection again. The best of these (by the objective) is the
+    co-design; it contains the sequential design's choice, so it is never worse on the
+    grid timing.
+    """
+    spec = CycleSpec.from_any(cycle)
+    if parameters is None:
+        from .solvers import solve_ipopt
+
+        res = solve_ipopt(problem)
+        if not res.success:
+            raise ModelError(f"problem: the sequential mechanism could not be solved: {res.reason}")
+        parameters = res.parameters
+    seq_vals = {n: float(parameters[n]) for n in problem.variable_names}
+    ctx_seq = _context(problem, arm, seq_vals, spec, catalog, settings, base_hardware)
+    J = len(settings.joints)
+    seq_opts = joint_options(catalog, settings, settings.sequential_ratios)
+    cache: dict[tuple[int, JointOption], tuple[float, str]] = {}
+    all_grid, all_stats = select_parts(
+        ctx_seq, map=map, keep_ranked=max(1, settings.n_outer), bound_cache=cache
+    )
+    seq_grid, seq_stats = select_parts(ctx_seq, options=[seq_opts] * J, map=map, bound_cache=cache)
+    stats = [seq_stats, all_stats]
+    contenders: list[tuple[float, CandidateContext, tuple[JointOption, ...]]] = []
+    if all_grid.passed:
+        contenders.append((_objective(settings, all_grid), ctx_seq, all_grid.options))
+    if seq_grid.passed:
+        contenders.append((_objective(settings, seq_grid), ctx_seq, seq_grid.options))
+    seen: set[tuple[Any, ...]] = set()
+    best_mech: tuple[float, dict[str, float]] | None = None
+    for _, opts in all_stats.ranked:
+        key = tuple(
+            (o.motor, _drive_group(catalog.harmonic_drive(o.harmonic_drive)), o.amplifier)
+            for o in opts
+        )
+        if key in seen:
+            continue
+        seen.add(key)
+        vals, _, T = _continuous(
+            problem,
+            arm,
+            seq_vals,
+            opts,
+            spec,
+            catalog,
+            settings,
+            base_hardware,
+            ctx_seq.moving_mass_kg + 1e-9,
+        )
+        if best_mech is None or T < best_mech[0]:
+            best_mech = (T, vals)
+    if best_mech is not None and any(
+        abs(best_mech[1][n] - seq_vals[n]) > 1e-9 * max(1, abs(seq_vals[n])) for n in seq_vals
+    ):
+        ctx_new = _context(problem, arm, best_mech[1], spec, catalog, settings, base_hardware)
+        new_grid, new_stats = select_parts(ctx_new, map=map)
+        stats.append(new_stats)
+        if new_grid.passed:
+            contenders.append((_objective(settings, new_grid), ctx_new, new_grid.options))
+    sequential = verify_design(ctx_seq, seq_grid.options)
+    if contenders:
+        contenders.sort(key=lambda c: c[0])
+        verified = [verify_design(c[1], c[2]) for c in contenders[:2]] + [sequential]
+        ok = [d for d in verified if d.passed] or verified
+        co = min(ok, key=lambda d: (_objective(settings, d), d.sustained_cycle_time_s))
+    else:
+        co = verify_design(ctx_seq, all_grid.options)
+    gain = (
+        co.sustained_cycle_time_s / sequential.sustained_cycle_time_s
+        if math.isfinite(sequential.sustained_cycle_time_s)
+        else math.nan
+    )
+    method = (
+        f"{all_stats.method}. Sequential: the design problem's optimum, parts by that "
+        f"selection at ratios {list(settings.sequential_ratios)}. Co-design: the selection "
+        f"over ratios {list(settings.ratios)}; from its best {settings.n_outer} part sets "
+        "SLSQP over the mechanism variables and the relaxed ratios (ratings interpolated "
+        "linearly between sold ratios) on the cycle time, gradient by the envelope theorem "
+        "from the time-optimal program's multipliers; the selection again at the best "
+        "mechanism. Reported numbers: re-timed by hsarm_core.motion.standard_cycle and "
+        "sustained_cycle, checks strict."
+    )
+    binding = all_stats.binding if not co.passed else ()
+    return CodesignResult(
+        cycle=spec.to_summary(),
+        sequential=sequential,
+        codesign=co,
+        gain=gain,
+        method=method,
+        n_candidates=sum(s.n_candidates for s in stats),
+        n_evaluated=sum(s.n_evaluated for s in stats),
+        n_pruned=sum(s.n_pruned for s in stats),
+        binding=tuple(binding),
+        exact=all(s.exact for s in stats),
+        gap=max(s.gap for s in stats),
+    )
