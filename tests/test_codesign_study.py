@@ -244,6 +244,14 @@ def test_settings_map_the_section_to_the_engines_fields():
     assert settings.motors == ("m1", "m2") and settings.harmonic_drives == ("d1",)
     cycle = glue.cycle_input(spec)
     assert cycle["corner_radius_mm"] == 12.5 and cycle["start_m"] == [0.40, -0.1525, -0.10]
+    from design.codesign import CodesignSettings as EngineSettings
+    from design.codesign import CycleSpec
+
+    real = glue.engine_settings(spec.codesign, spec, [two, three], EngineSettings)
+    assert real.joints == (1, 2) and real.motors == ("m1", "m2") and real.amplifiers == ("a1",)
+    assert real.ambient_c == 40.0
+    placed = CycleSpec.from_any(cycle)  # the engine reads the study's cycle keys
+    assert placed.corner_radius == pytest.approx(0.0125) and placed.payload_kg == 1.0
 
 
 @pytest.mark.parametrize(
@@ -464,3 +472,60 @@ def test_a_resumed_run_reuses_the_codesign_and_ends_with_the_same_summary(
     assert not calls  # the recorded result is reused, the engine not run again
     assert again["codesign"] == summary["codesign"]
     assert json.loads((out / "run.json").read_text())["cases_run"] == 0
+
+
+# --- with the engine (design.codesign) -------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def engine_run(tmp_path_factory):
+    """The reduced study with the real engine: joints 2-3, two motors x two drives."""
+    tmp = tmp_path_factory.mktemp("codesign_engine")
+    out = tmp / "run"
+    summary = run_study(_write(tmp, _small_text()), out_dir=out, quiet=True, report=False)
+    return summary, out
+
+
+def test_the_engine_run_keeps_the_contract_and_exports_its_choice(engine_run):
+    summary, out = engine_run
+    cd = summary["codesign"]
+    assert {"cycle", "sequential", "codesign", "gain"} <= set(cd)
+    for key in ("sequential", "codesign"):
+        d = cd[key]
+        assert {
+            "cycle_time_s",
+            "sustained_cycle_time_s",
+            "moving_mass_kg",
+            "parts",
+            "gear_ratios",
+        } <= set(d)
+        assert len(d["parts"]) == len(d["gear_ratios"]) == 2
+        assert set(d["gear_ratios"]) <= {80.0, 100.0}
+    seq, co = cd["sequential"], cd["codesign"]
+    if seq["sustained_cycle_time_s"] is not None and co["sustained_cycle_time_s"] is not None:
+        assert cd["gain"] == pytest.approx(
+            co["sustained_cycle_time_s"] / seq["sustained_cycle_time_s"], rel=1e-9
+        )
+    assert cd["n_candidates"] >= cd["n_evaluated"] > 0
+    rows = {r["joint"]: r for r in summary["hardware"]}
+    for p in co["drive_trains"]:
+        assert rows[p["joint"]]["motor"] == p["motor"]
+        assert rows[p["joint"]]["harmonic_drive"] == p["harmonic_drive"]
+        assert rows[p["joint"]]["gear_ratio"] == p["gear_ratio"]
+    # the exported arm's reflected inertias are the chosen parts'
+    catalog = load_catalog()
+    armature = _armature((out / "arm.mjcf").read_text()).values()
+    for p in co["drive_trains"]:
+        m, d = catalog.motor(p["motor"]), catalog.harmonic_drive(p["harmonic_drive"])
+        expected = d.ratio**2 * (m.rotor_inertia + d.wave_generator_inertia)
+        assert any(abs(a - expected) <= 1e-9 * expected for a in armature)
+    cases = pd.read_sql("select kind from cases", sqlite3.connect(out / "cases.sqlite"))
+    assert (cases["kind"] == "codesign:candidate").sum() > 0
+
+
+def test_the_engine_run_reports_its_verdict_honestly(engine_run):
+    summary, _ = engine_run
+    loop = summary["codesign"]["closed_loop"]
+    failed = [c for c in summary["validation"]["checks"] if not c["passed"]]
+    assert loop["passed"] == summary["validation"]["passed"] == (not failed)
+    assert "codesign_cycle" in [m["name"] for m in summary["validation"]["per_move"]]
