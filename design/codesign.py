@@ -56,6 +56,7 @@ from __future__ import annotations
 
 import dataclasses
 import heapq
+import itertools
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -1193,9 +1194,12 @@ def _objective(settings: CodesignSettings, design: DrivetrainDesign) -> float:
 # --------------------------------------------------------------------------- selection
 
 
-def _relaxed_bound(ctx: CandidateContext, j_pos: int, option: JointOption) -> tuple[float, str]:
+def _relaxed_bound(
+    ctx: CandidateContext, j_pos: int, option: JointOption
+) -> tuple[float, str, float]:
     """Cycle time with only this joint's limits (and the fixed joints'): a lower bound of
-    every combination holding the option. inf (with the reason) if none can hold it."""
+    every combination holding the option. inf (with the reason) if none can hold it.
+    Third: an estimate of the joint's sustained period on that timing (for ordering)."""
     j = ctx.settings.joints[j_pos]
     opts = [option] * len(ctx.settings.joints)
     hw = ctx.hardware(opts)
@@ -1207,22 +1211,26 @@ def _relaxed_bound(ctx: CandidateContext, j_pos: int, option: JointOption) -> tu
             abs(tm) > h.motor.continuous_torque
             or h.motor.thermal_resistance * float(h.motor.copper_loss(tm)) > allowed
         ):
-            return math.inf, "motor_rms_torque"
+            return math.inf, "motor_rms_torque", math.inf
         if abs(hold[j]) > h.drive.repeated_peak_torque:
-            return math.inf, "drive_repeated_peak_torque"
+            return math.inf, "drive_repeated_peak_torque", math.inf
     keep = np.ones(len(hw), dtype=bool)
     keep[list(ctx.settings.joints)] = False
     keep[j] = True
     try:
-        T = sum(_time_leg(ctx, leg, hw, keep).duration for leg in ctx.legs)
+        timings = [_time_leg(ctx, leg, hw, keep) for leg in ctx.legs]
     except Unreachable:
-        return math.inf, "path_unreachable"
-    return T + 2 * ctx.cycle.dwell, ""
+        return math.inf, "path_unreachable", math.inf
+    T = sum(t.duration for t in timings) + 2 * ctx.cycle.dwell
+    # an estimate (not a bound) of the joint's sustained period, to order the search
+    tr = _trace(ctx, timings, hw)
+    dwell = _least_dwell(h, tr.tau_m[:, j], tr.hold[j], TRACE_PERIOD, allowed)
+    return T, "", T + dwell
 
 
 def _bound_chunk(
     ctx: CandidateContext, items: Sequence[tuple[int, JointOption]]
-) -> list[tuple[float, str]]:
+) -> list[tuple[float, str, float]]:
     """The bounds of a chunk of (joint position, option): one task per chunk, so the
     context travels once per chunk to a worker process."""
     return [_relaxed_bound(ctx, jp, o) for jp, o in items]
@@ -1265,7 +1273,7 @@ def select_parts(
     options: Sequence[Sequence[JointOption]] | None = None,
     map: Callable[..., Iterable[Any]] = map,
     keep_ranked: int = 0,
-    bound_cache: dict[tuple[int, JointOption], tuple[float, str]] | None = None,
+    bound_cache: dict[tuple[int, JointOption], tuple[float, str, float]] | None = None,
 ) -> tuple[DrivetrainDesign, SelectionStats]:
     """The exact discrete choice: the best combination of per-joint options that passes
     every check, by branch-and-bound (module notes).
@@ -1309,13 +1317,15 @@ def select_parts(
     results = [cache[t] for t in tasks]
     bounds: list[list[tuple[float, float, int, JointOption]]] = []
     reasons: list[dict[str, int]] = []
+    estimates: list[dict[int, float]] = [{} for _ in range(J)]
     it = iter(results)
     for jp in range(J):
         rows, why = [], {}
         for idx, o in enumerate(per_joint[jp]):
-            T, r = next(it)
+            T, r, est = next(it)
             if math.isfinite(T):
                 rows.append((T, _option_mass(ctx, st.joints[jp], o), idx, o))
+                estimates[jp][idx] = est
             else:
                 why[r] = why.get(r, 0) + 1
         rows.sort(
@@ -1435,11 +1445,30 @@ def select_parts(
                 stopped_at = lower([bounds[m][batch[0][m]] for m in range(J)], J)
                 return
             rows = [[bounds[m][idx[m]] for m in range(J)] for idx in batch]
+            rows = [row for row in rows if tuple(r[2] for r in row) not in first]
+            if not rows:
+                continue
             consider(
                 [tuple(r[2] for r in row) for row in rows],
                 [tuple(r[3] for r in row) for row in rows],
             )
 
+    if all(bounds) and st.objective != "moving_mass":
+        # a first incumbent: the product of each joint's few best options by the estimated
+        # sustained period (not a bound: it only orders the first evaluations)
+        m = max(1, round(st.batch ** (1.0 / J)))
+        top = [
+            sorted(bounds[k], key=lambda r, k=k: (estimates[k].get(r[2], math.inf), r[2]))[:m]
+            for k in range(J)
+        ]
+        rows0 = list(itertools.product(*top))
+        consider(
+            [tuple(r[2] for r in row) for row in rows0],
+            [tuple(r[3] for r in row) for row in rows0],
+        )
+        first = {tuple(r[2] for r in row) for row in rows0}
+    else:
+        first = set()
     if all(bounds):
         if st.objective == "weighted":
             dfs([], 0)
@@ -1924,7 +1953,7 @@ def codesign(
     ctx_seq = _context(problem, arm, seq_vals, spec, catalog, settings, base_hardware)
     J = len(settings.joints)
     seq_opts = joint_options(catalog, settings, settings.sequential_ratios)
-    cache: dict[tuple[int, JointOption], tuple[float, str]] = {}
+    cache: dict[tuple[int, JointOption], tuple[float, str, float]] = {}
     all_grid, all_stats = select_parts(
         ctx_seq, map=map, keep_ranked=max(1, settings.n_outer), bound_cache=cache
     )
