@@ -35,6 +35,7 @@ from .figures import png_data_uri, png_size, to_png
 from .figures import style as figure_style
 from .sections_accuracy import accuracy_section
 from .sections_arm_view import arm_view_section
+from .sections_codesign import codesign_section
 from .sections_design import (
     decoupling_section,
     design_section,
@@ -65,6 +66,7 @@ SECTIONS: tuple[tuple[str, str], ...] = (
     ("pareto", "Pareto fronts"),
     ("design", "The chosen design"),
     ("arm_view", "The designed arm in 3-D"),
+    ("codesign", "Drive-train co-design"),
     ("validation", "Validation"),
     ("accuracy", "Accuracy and repeatability (ISO 9283)"),
     ("motion", "Time-optimal motion: the standard cycle"),
@@ -84,6 +86,7 @@ _BUILDERS: tuple[Callable[..., None], ...] = (
     pareto_section,
     design_section,
     arm_view_section,
+    codesign_section,
     validation_section,
     accuracy_section,
     motion_section,
