@@ -1,3 +1,6 @@
+# Run time: tens of minutes on 2 cores (every base-class catalogue motor and harmonic
+# drive at five ratios on joints 1-3; the exact selection stops at max_evaluations and then
+# reports its gap). Narrow codesign.parts to a shortlist for a quick run.
 # Issue 13: the drive train co-designed with the mechanism for the standard cycle.
 #
 # The thesis five-bar (the variables, bounds and constraints of studies/thesis.yaml) with
