@@ -74,7 +74,7 @@ from hsarm_core.motion.cycle import (
     standard_cycle,
     standard_cycle_path,
 )
-from hsarm_core.motion.envelope import envelope_constraints
+from hsarm_core.motion.envelope import envelope_constraints, motor_torque_at
 from hsarm_core.motion.path import sample_path
 from hsarm_core.motion.reachability import Unreachable, solve_reachability
 from hsarm_core.motion.thermal import sustained_cycle, thermal_cycle
@@ -706,7 +706,7 @@ def _fine_ratios(
     # segment i holds the fine points 20 i .. 20 (i + 1), both ends
     idx = TRACE_DENSITY * np.arange(N)[:, None] + np.arange(TRACE_DENSITY + 1)[None, :]
     for j, h in enumerate(hw):
-        tm = act[:, j] / Nr[j] + h.drive.friction_torque(w[:, j])
+        tm = motor_torque_at(h, act[:, j], w[:, j])
         v = h.motor.voltage(h.motor.current(tm), w[:, j])
         for name, r in (
             ("motor_current", np.abs(tm) / h.motor_torque_limit),
@@ -799,6 +799,17 @@ class _Trace:
     duration: float
 
 
+#: A leg the drive train needs longer than this for [s] counts as not traversable
+#: (a near-stop on the path; its 1 ms trace would not fit in memory either).
+MAX_LEG_S = 60.0
+
+
+def _leg_duration(leg: _Leg, t: _LegTiming) -> float:
+    sq = np.sqrt(np.maximum(t.x, 0.0))
+    with np.errstate(divide="ignore"):
+        return float(np.sum(2.0 * leg.delta / (sq[:-1] + sq[1:])))
+
+
 def _sample_leg(leg: _Leg, t: _LegTiming, dt: float, t0: float) -> tuple[np.ndarray, ...]:
     """The leg's actuator-space terms and s_dot, s_ddot at the samples in [t0, t0 + T)."""
     sq = np.sqrt(np.maximum(t.x, 0.0))
@@ -858,7 +869,7 @@ def _trace(
     volt = np.empty_like(act)
     hold = np.empty(n)
     for j, h in enumerate(hw):
-        tau_m[:, j] = act[:, j] / N[j] + h.drive.friction_torque(w[:, j])
+        tau_m[:, j] = motor_torque_at(h, act[:, j], w[:, j])
         cur[:, j] = h.motor.current(tau_m[:, j])
         volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
         hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))
@@ -1129,6 +1140,9 @@ def evaluate_candidate(
     hw = ctx.hardware(options, drives)
     try:
         timings = [_time_leg(ctx, leg, hw, tighten=True) for leg in ctx.legs]
+        for leg, t in zip(ctx.legs, timings):
+            if _leg_duration(leg, t) > MAX_LEG_S:  # a near-stop on the path: no design
+                raise Unreachable(0, f"a leg slower than {MAX_LEG_S:g} s")
     except Unreachable:
         j = _unreachable_joint(ctx, hw, None)
         return _failed_design(
@@ -1763,7 +1777,7 @@ def verify_design(
     tau_m, cur, volt = (np.empty_like(act) for _ in range(3))
     hold = np.empty(N.size)
     for j, h in enumerate(hw):
-        tau_m[:, j] = act[:, j] / N[j] + h.drive.friction_torque(w[:, j])
+        tau_m[:, j] = motor_torque_at(h, act[:, j], w[:, j])
         cur[:, j] = h.motor.current(tau_m[:, j])
         volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
         hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))

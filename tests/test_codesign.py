@@ -158,14 +158,9 @@ def test_no_passing_combination_names_the_binding_check_per_joint(context):
         assert b["passed"] is False
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known defect (issue 13): the engine's thermal pass takes the motor torque "
-    "without the gear efficiency that hsarm_core.motion's envelope and thermal trace now "
-    "include, so its sustained cycle is optimistic (0.69 s against the peer's 1.13 s here); "
-    "the reported designs are re-timed by the peer (verify_design)",
-)
 def test_candidate_sustained_time_agrees_with_the_standard_cycle_peer(context):
+    """The engine's thermal pass and the peer's take the motor torque through the same law
+    (hsarm_core.motion.envelope.motor_torque_at: gear efficiency and no-load friction)."""
     opts = [_opt(GOLD, "hd_csg_25_100")] * 3
     fast = evaluate_candidate(context, opts)
     peer = verify_design(context, opts)
