@@ -862,18 +862,30 @@ def _trace(
     act = np.vstack(parts_act)
     qd = np.vstack(parts_qd)
     phidd = np.vstack(parts_dd)
+    return _motor_trace(ctx, hw, act, qd, phidd, t0)
+
+
+def _motor_trace(
+    ctx: CandidateContext,
+    hw: tuple[JointHardware, ...],
+    act: np.ndarray,
+    qd: np.ndarray,
+    phidd: np.ndarray,
+    duration: float,
+) -> _Trace:
+    """The motor side of a sampled cycle: torque (:func:`motor_torque_at`: the gear's
+    efficiency and friction), current, voltage, and the holding torque at the pick point."""
+    D = np.array([h.reflected_inertia for h in hw])
+    N = np.array([h.ratio for h in hw])
     w = N * qd
-    n = N.size
-    tau_m = np.empty_like(act)
-    cur = np.empty_like(act)
-    volt = np.empty_like(act)
-    hold = np.empty(n)
+    tau_m, cur, volt = (np.empty_like(act) for _ in range(3))
+    hold = np.empty(N.size)
     for j, h in enumerate(hw):
         tau_m[:, j] = motor_torque_at(h, act[:, j], w[:, j])
         cur[:, j] = h.motor.current(tau_m[:, j])
         volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
-        hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))
-    return _Trace(tau_m, act - D * phidd, w, cur, volt, qd, hold, t0)
+        hold[j] = float(motor_torque_at(h, ctx.hold_pick[j], 0.0))  # at rest: tau / N + T_f(0)
+    return _Trace(tau_m, act - D * phidd, w, cur, volt, qd, hold, duration)
 
 
 def _least_dwell(
@@ -1771,17 +1783,7 @@ def verify_design(
     zero = joint_to_actuator(timing.arm, np.zeros(timing.arm.n_joints))
     phid = joint_to_actuator(timing.arm, qd) - zero
     phidd = joint_to_actuator(timing.arm, qdd) - zero
-    D = np.array([h.reflected_inertia for h in hw])
-    N = np.array([h.ratio for h in hw])
-    w = N * phid
-    tau_m, cur, volt = (np.empty_like(act) for _ in range(3))
-    hold = np.empty(N.size)
-    for j, h in enumerate(hw):
-        tau_m[:, j] = motor_torque_at(h, act[:, j], w[:, j])
-        cur[:, j] = h.motor.current(tau_m[:, j])
-        volt[:, j] = h.motor.voltage(cur[:, j], w[:, j])
-        hold[j] = ctx.hold_pick[j] / N[j] + float(h.drive.friction_torque(0.0))
-    tr = _Trace(tau_m, act - D * phidd, w, cur, volt, phid, hold, traj.duration)
+    tr = _motor_trace(ctx, hw, act, phid, phidd, traj.duration)
     checks = _checks(ctx, tr, hw, dwell, TRACE_PERIOD, tol=0.0)
     failed = [f"{c['name']} j{c['joint']}" for c in checks if not c["passed"]]
     return DrivetrainDesign(

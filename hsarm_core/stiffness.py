@@ -404,6 +404,22 @@ class CouplerPath:
 Link = LinkBeam | CouplerPath
 
 
+def _checked_link(lb: Any, n: int) -> str:
+    """The name of a :class:`LinkBeam` or :class:`CouplerPath` whose actuators are below
+    ``n``; a ``ModelError`` naming the entry otherwise."""
+    if not isinstance(lb, (LinkBeam, CouplerPath)):
+        raise ModelError(
+            f"links: expected LinkBeam or CouplerPath entries, got {type(lb).__name__}"
+        )
+    name = lb.member.name if isinstance(lb, LinkBeam) else lb.name
+    for k in ("actuator", "parallel_to") if isinstance(lb, CouplerPath) else ("actuator",):
+        if getattr(lb, k) >= n:
+            raise ModelError(
+                f"links.{name}.{k}: must be < {n} (the arm's actuators), got {getattr(lb, k)}"
+            )
+    return name
+
+
 def _link_terms(
     arm: Arm, qs: np.ndarray, links: Sequence[Link]
 ) -> list[tuple[str, int, np.ndarray]]:
@@ -414,16 +430,7 @@ def _link_terms(
     groups: dict[int, list[CouplerPath]] = {}
     phi = None
     for lb in links:
-        if not isinstance(lb, (LinkBeam, CouplerPath)):
-            raise ModelError(
-                f"links: expected LinkBeam or CouplerPath entries, got {type(lb).__name__}"
-            )
-        name = lb.member.name if isinstance(lb, LinkBeam) else lb.name
-        for k in ("actuator", "parallel_to") if isinstance(lb, CouplerPath) else ("actuator",):
-            if getattr(lb, k) >= n:
-                raise ModelError(
-                    f"links.{name}.{k}: must be < {n} (the arm's actuators), got {getattr(lb, k)}"
-                )
+        name = _checked_link(lb, n)
         if isinstance(lb, LinkBeam):
             terms.append((name, lb.actuator, np.full(qs.shape[0], float(lb.compliance))))
             continue
@@ -479,16 +486,7 @@ def link_compliances(links: Sequence[Link], phi: Sequence[Any]) -> list[Any]:
     c: list[Any] = [0.0] * n
     groups: dict[int, list[CouplerPath]] = {}
     for lb in links:
-        if not isinstance(lb, (LinkBeam, CouplerPath)):
-            raise ModelError(
-                f"links: expected LinkBeam or CouplerPath entries, got {type(lb).__name__}"
-            )
-        name = lb.member.name if isinstance(lb, LinkBeam) else lb.name
-        for k in ("actuator", "parallel_to") if isinstance(lb, CouplerPath) else ("actuator",):
-            if getattr(lb, k) >= n:
-                raise ModelError(
-                    f"links.{name}.{k}: must be < {n} (the arm's actuators), got {getattr(lb, k)}"
-                )
+        _checked_link(lb, n)
         if isinstance(lb, LinkBeam):
             c[lb.actuator] = B.add(c[lb.actuator], lb.compliance)
         else:
