@@ -71,9 +71,29 @@ def _verdict(name: str, validation: dict[str, Any] | None) -> str:
     return line
 
 
+def _fmt(x: Any) -> str:
+    return f"{x:.3g}" if isinstance(x, (int, float)) else "-"
+
+
 def verdict_lines(summary: dict[str, Any]) -> list[str]:
     """The last lines of a run: the selection and each hardware set's validation verdict."""
-    lines = [f"selected: {summary.get('selected')}"]
+    selected = summary.get("selected")
+    lines = [f"selected: {selected}"]
+    if (summary.get("selection") or {}).get("feasible") is False:
+        lines[0] += (
+            f" (no mechanism met the study's constraints: {selected} is the best-ranked of "
+            "the failed designs; summary.json selection.reasons says why each failed)"
+        )
+    cd = summary.get("codesign")
+    if isinstance(cd, dict) and isinstance(cd.get("codesign"), dict):
+        seq, co = cd.get("sequential") or {}, cd["codesign"]
+        lines.append(
+            "co-design: sustained cycle {} s against the sequential design's {} s (gain {})".format(
+                _fmt(co.get("sustained_cycle_time_s")),
+                _fmt(seq.get("sustained_cycle_time_s")),
+                _fmt(cd.get("gain")),
+            )
+        )
     if summary.get("validation") is not None or summary.get("hardware_alternatives"):
         lines.append(_verdict("study hardware", summary.get("validation")))
         for alt, data in (summary.get("hardware_alternatives") or {}).items():

@@ -1156,6 +1156,7 @@ def _run_phases(run: _Run, study: Path) -> dict[str, Any]:
                 "rule": selection.rule,
                 "ranking": list(selection.ranking),
                 "reasons": dict(selection.reasons),
+                "feasible": bool(results[selection.selected].success),
             }
         ),
         "mechanisms": {

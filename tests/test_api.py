@@ -92,4 +92,19 @@ def test_cli_names_each_hardware_sets_verdict(results, capsys):
         "study hardware: 0/1 checks pass (1 fail: a joint 1)",
         "modern: 1/1 checks pass",
     ]
+    failed = {
+        "selected": "x",
+        "selection": {"feasible": False},
+        "codesign": {
+            "sequential": {"sustained_cycle_time_s": 1.25},
+            "codesign": {"sustained_cycle_time_s": 1.0},
+            "gain": 0.8,
+        },
+    }
+    lines = verdict_lines(failed)
+    assert lines[0].startswith("selected: x (no mechanism met the study's constraints")
+    assert (
+        lines[1]
+        == "co-design: sustained cycle 1 s against the sequential design's 1.25 s (gain 0.8)"
+    )
     assert main(["export", str(results.out), "--mjcf", "--quiet"]) == 0
