@@ -78,6 +78,7 @@ from hsarm_core.motion.envelope import envelope_constraints, motor_torque_at
 from hsarm_core.motion.path import sample_path
 from hsarm_core.motion.reachability import Unreachable, solve_reachability
 from hsarm_core.motion.thermal import sustained_cycle, thermal_cycle
+from hsarm_core.motion.time_optimal import path_grid
 from hsarm_core.validate.reference import DEFAULT_MAX_WINDING_C
 
 __all__ = [
@@ -516,10 +517,13 @@ class CandidateContext:
         )
         P = np.asarray(carried.actuator_matrix, dtype=float)
         n_grid = int(settings.n_grid)
-        s = np.linspace(0.0, 1.0, n_grid)
-        fine_s = np.linspace(0.0, 1.0, (n_grid - 1) * TRACE_DENSITY + 1)
+        r = np.arange(TRACE_DENSITY) / TRACE_DENSITY
         legs = []
         for path in geo.paths:
+            # hsarm_core.motion's grid (denser where the path turns), each segment split
+            # in TRACE_DENSITY for the checks between grid points and the trace
+            s = path_grid(path, n_grid, arm.n_joints)
+            fine_s = np.append((s[:-1, None] + np.diff(s)[:, None] * r).ravel(), s[-1])
             both = np.concatenate([s, fine_s])
             samples = sample_path(bare, path, both)
             a, b, c = _terms(bare, samples)
@@ -823,9 +827,9 @@ def _sample_leg(leg: _Leg, t: _LegTiming, dt: float, t0: float) -> tuple[np.ndar
     sd = sq[i] + u * tau
     s = np.clip(leg.s[i] + sq[i] * tau + 0.5 * u * tau**2, 0.0, 1.0)
     # linear interpolation of the fine tables
-    f = s * (leg.fine_s.size - 1)
-    k = np.clip(f.astype(int), 0, leg.fine_s.size - 2)
-    wt = (f - k)[:, None]
+    fs = leg.fine_s
+    k = np.clip(np.searchsorted(fs, s, side="right") - 1, 0, fs.size - 2)
+    wt = ((s - fs[k]) / (fs[k + 1] - fs[k]))[:, None]
     a, b, c, dphi, ddphi = ((1 - wt) * F[k] + wt * F[k + 1] for F in leg.fine)
     return a, b, c, dphi, ddphi, u, sd
 

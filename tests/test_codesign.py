@@ -90,11 +90,9 @@ def test_candidate_timing_agrees_with_the_standard_cycle_peer(context):
     fast = evaluate_candidate(context, opts)
     peer = verify_design(context, opts)
     assert peer.method == "standard_cycle"
-    # the engine times on a uniform grid, the peer (hsarm_core.motion) on the grid graded by
-    # the path's turning, which is within 1 % of the converged time: the engine's time is
-    # the longer one, by up to about 6 % (issue 13: the engine should adopt the graded grid)
-    assert peer.cycle_time_s <= fast.cycle_time_s * (1 + 1e-3)
-    assert fast.cycle_time_s == pytest.approx(peer.cycle_time_s, rel=0.08)
+    # the same graded grid; the engine tightens its rows between grid points in its own way
+    # (and allows a 0.5 % overstep), so its time is about 4 % longer here
+    assert fast.cycle_time_s == pytest.approx(peer.cycle_time_s, rel=0.05)
     names = {c["name"] for c in fast.checks}
     for required in (
         "motor_peak_torque",
