@@ -3,7 +3,8 @@ schema, the candidate parts resolved from the catalogue, the runner's ``codesign
 end to end (cases recorded, summary.json's contract, tables, the co-designed arm exported
 and validated in closed loop) and the report section.
 
-The phase runs here with :class:`StandIn`, a small engine written in this file only: it
+The phase runs here with :class:`StandIn`, a small search written in this file only (the
+engine's own data types and summary, :mod:`design.codesign`): it
 enumerates one part set shared by the co-designed joints (no mechanism variables), times
 the standard cycle of each through the study's ``map`` and keeps the shortest sustained
 one. It exercises the glue (settings, executor, hardware hand-back, export, validation),
@@ -17,7 +18,6 @@ import re
 import sqlite3
 import types
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -38,69 +38,13 @@ STUDY = ROOT / "studies" / "codesign_cycle.yaml"
 # --- the stand-in engine (test-only) -------------------------------------------------
 
 
-@dataclass(frozen=True)
-class JointOption:
-    motor: str
-    harmonic_drive: str
-    amplifier: str
-    gear_ratio: float
-    sensor: str | None = None
-
-
-@dataclass(frozen=True)
-class CodesignSettings:
-    joints: tuple[int, ...] = (0, 1, 2)
-    ratios: tuple[float, ...] = (50, 80, 100, 120, 160)
-    objective: str = "sustained_cycle_time"
-    weights: tuple[float, float] = (1.0, 0.0)
-    payload_kg: float = 1.0
-    n_grid: int = 100
-    motors: tuple[str, ...] | None = None
-    harmonic_drives: tuple[str, ...] | None = None
-    amplifiers: tuple[str, ...] | None = None
-    ambient_c: float = 40.0
-
-
-@dataclass(frozen=True)
-class DrivetrainDesign:
-    parameters: Mapping[str, float]
-    options: tuple[JointOption, ...]
-    cycle_time_s: float
-    sustained_cycle_time_s: float
-    moving_mass_kg: float
-    peak_joint_speed_deg_s: tuple[float, ...]
-    checks: tuple[Mapping[str, Any], ...]
-    limiting: tuple[str, ...]
-
-
-@dataclass(frozen=True)
-class CodesignResult:
-    cycle: Mapping[str, Any]
-    sequential: DrivetrainDesign
-    codesign: DrivetrainDesign
-    gain: float
-    method: str
-    n_candidates: int
-    n_evaluated: int
-    n_pruned: int
-    binding: tuple[Mapping[str, Any], ...] = field(default=())
-
-    def to_summary(self) -> dict:
-        def block(d: DrivetrainDesign) -> dict:
-            return {
-                "cycle_time_s": d.cycle_time_s,
-                "sustained_cycle_time_s": d.sustained_cycle_time_s,
-                "moving_mass_kg": d.moving_mass_kg,
-                "parts": [o.motor for o in d.options],
-                "gear_ratios": [o.gear_ratio for o in d.options],
-            }
-
-        return {
-            "cycle": dict(self.cycle),
-            "sequential": block(self.sequential),
-            "codesign": block(self.codesign),
-            "gain": self.gain,
-        }
+# the engine's own data types; only its search is stood in for
+from design.codesign import (  # noqa: E402
+    CodesignResult,
+    CodesignSettings,
+    DrivetrainDesign,
+    JointOption,
+)
 
 
 def _evaluate(
@@ -116,7 +60,8 @@ def _evaluate(
             corner_radius=1e-3 * cycle["corner_radius_mm"], n_grid=n_grid,
         )  # fmt: skip
     except ModelError as exc:  # the hardware cannot move the cycle at all
-        check = {"name": "cycle_traversable", "joint": None, "passed": False, "note": str(exc)}
+        check = {"name": "cycle_traversable", "joint": None, "value": 0.0, "limit": 1.0,
+                 "unit": "-", "passed": False, "note": str(exc)}  # fmt: skip
         inf = float("inf")
         return DrivetrainDesign({}, options, inf, inf, mass, (), (check,), ("cycle",))
     sustained = sustained_cycle(timing.arm, timing.trajectory, hardware, dt=1e-3)
@@ -125,7 +70,8 @@ def _evaluate(
     peaks = tuple(float(v) for v in np.degrees(np.abs(qd).max(axis=0)))
     return DrivetrainDesign(
         {}, options, timing.cycle_time, sustained.period, mass, peaks,
-        ({"name": "sustainable", "joint": None, "passed": bool(sustained.sustainable)},),
+        ({"name": "sustainable", "joint": None, "value": float(sustained.sustainable),
+          "limit": 1.0, "unit": "-", "passed": bool(sustained.sustainable)},),
         tuple(sustained.limiting),
     )  # fmt: skip
 
@@ -162,7 +108,8 @@ def _codesign(problem, arm, catalog, cycle, settings, *, base_hardware, map=map,
     )
     designs = [
         DrivetrainDesign(params, d.options, d.cycle_time_s, d.sustained_cycle_time_s,
-                         d.moving_mass_kg, d.peak_joint_speed_deg_s, d.checks, d.limiting)
+                         d.moving_mass_kg, d.peak_joint_speed_deg_s, d.checks, d.limiting,
+                         joints=tuple(settings.joints))
         for d in designs
     ]  # fmt: skip
     best = min(designs, key=lambda d: d.sustained_cycle_time_s)
@@ -346,7 +293,7 @@ def test_summary_holds_the_contract(codesign_run):
         assert len(d["gear_ratios"]) == 2 and set(d["gear_ratios"]) <= {80.0, 100.0}
         assert 0 < d["cycle_time_s"] <= d["sustained_cycle_time_s"]
         assert len(d["parts"]) == 2  # the engine's own entries kept as given
-        assert d["parts"] == [o["motor"] for o in d["drive_trains"]]
+        assert [p["motor"] for p in d["parts"]] == [o["motor"] for o in d["drive_trains"]]
     assert cd["gain"] == pytest.approx(
         cd["codesign"]["sustained_cycle_time_s"] / cd["sequential"]["sustained_cycle_time_s"]
     )
