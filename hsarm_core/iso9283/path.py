@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ModelError
-from .pose import _points
+from .pose import _points, length_factor
 
 __all__ = [
     "PathStatistics",
@@ -199,9 +199,7 @@ class PathStatistics:
 
     def to_dict(self, unit: str = "mm") -> dict[str, Any]:
         """Plain numbers for JSON, lengths in ``'mm'`` or ``'m'``."""
-        if unit not in ("mm", "m"):
-            raise ModelError(f"unit: expected 'mm' or 'm', got {unit!r}")
-        k = 1e3 if unit == "mm" else 1.0
+        k = length_factor(unit)
         out: dict[str, Any] = {
             "n": self.n,
             "points": int(self.commanded.shape[0]),

@@ -167,9 +167,7 @@ class PoseStatistics:
 
     def to_dict(self, unit: str = "mm") -> dict[str, Any]:
         """Plain numbers for JSON, lengths in ``'mm'`` or ``'m'``, angles in rad."""
-        if unit not in ("mm", "m"):
-            raise ModelError(f"unit: expected 'mm' or 'm', got {unit!r}")
-        k = 1e3 if unit == "mm" else 1.0
+        k = length_factor(unit)
         out: dict[str, Any] = {
             "n": self.n,
             f"commanded_{unit}": (k * self.commanded).tolist(),
@@ -184,6 +182,13 @@ class PoseStatistics:
             out["AP_abc_rad"] = self.orientation_accuracy.tolist()
             out["RP_abc_rad"] = self.orientation_repeatability.tolist()  # type: ignore[union-attr]
         return out
+
+
+def length_factor(unit: str) -> float:
+    """Metres to ``unit`` for the ``to_dict`` of the ISO 9283 results: ``'mm'`` or ``'m'``."""
+    if unit not in ("mm", "m"):
+        raise ModelError(f"unit: expected 'mm' or 'm', got {unit!r}")
+    return 1e3 if unit == "mm" else 1.0
 
 
 def pose_statistics(attained: Any, commanded: Any) -> PoseStatistics:

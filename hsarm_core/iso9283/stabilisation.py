@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ModelError
-from .pose import _point, _points
+from .pose import _point, _points, length_factor
 
 __all__ = ["PoseStabilisation", "pose_stabilisation"]
 
@@ -45,9 +45,7 @@ class PoseStabilisation:
 
     def to_dict(self, unit: str = "mm") -> dict[str, Any]:
         """Plain numbers for JSON, lengths in ``'mm'`` or ``'m'``, times in s."""
-        if unit not in ("mm", "m"):
-            raise ModelError(f"unit: expected 'mm' or 'm', got {unit!r}")
-        k = 1e3 if unit == "mm" else 1.0
+        k = length_factor(unit)
         return {
             "stabilisation_time_s": self.stabilisation_time,
             f"overshoot_{unit}": k * self.overshoot,
