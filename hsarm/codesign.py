@@ -31,6 +31,7 @@ import pandas as pd
 import hsarm_core as hc
 from hsarm_core.errors import CatalogError, ModelError
 from hsarm_core.hardware import Catalog, JointHardware
+from hsarm_core.validate.reference import COMMERCIAL_ROBOTS
 
 from .study import CodesignSpec, StudySpec
 
@@ -53,12 +54,15 @@ __all__ = [
     "with_hold",
 ]
 
-#: Joint speed the issue asks of joints 1-3 where the cycle asks for it [deg/s].
+#: Joint speed asked of joints 1-3 where the cycle asks for it [deg/s]: the class of the
+#: commercial small arms below, which move them at 375-540 deg/s.
 SPEED_TARGET_DEG_S = 400.0
-#: Joints 1-3 of commercial small arms [deg/s] (issue 13's anchors; maker data sheets).
-COMMERCIAL_SPEEDS_DEG_S: dict[str, tuple[float, float, float]] = {
-    "fanuc_lr_mate_200id": (450.0, 380.0, 520.0),
-    "yaskawa_gp4": (465.0, 465.0, 525.0),
+#: Joints 1-3 of the commercial small arms the validation compares with [deg/s]: read from
+#: their one home, ``hsarm_core.validate.reference.COMMERCIAL_ROBOTS`` (each with its source).
+COMMERCIAL_SPEEDS_DEG_S: dict[str, tuple[float, ...]] = {
+    r.robot: tuple(float(v) for v in r.max_joint_speed_deg_s[:3])
+    for r in COMMERCIAL_ROBOTS
+    if r.max_joint_speed_deg_s is not None
 }
 
 #: What the numbers of ``codesign`` are (summary.json's ``metadata.codesign``).
@@ -501,7 +505,6 @@ def speed_comparison(parts: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]
                 "peak_deg_s": float(v),
                 "target_deg_s": SPEED_TARGET_DEG_S,
                 "reaches_target": bool(v >= SPEED_TARGET_DEG_S),
-                **{f"{arm}_deg_s": s[j - 1] for arm, s in COMMERCIAL_SPEEDS_DEG_S.items()},
             }
         )
     return rows

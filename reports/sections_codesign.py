@@ -94,20 +94,26 @@ def _design_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
     return rows
 
 
+def _speed_range(speeds: Sequence[float]) -> str | None:
+    """``'lo-hi'`` [deg/s] of the commercial arms' speeds of one joint (None without any)."""
+    if not speeds:
+        return None
+    lo, hi = min(speeds), max(speeds)
+    return f"{lo:g}" if lo == hi else f"{lo:g}-{hi:g}"
+
+
 def _speed_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
     speeds = cd.get("joint_speeds") or {}
     seq = {r["joint"]: r for r in speeds.get("sequential") or []}
     co = {r["joint"]: r for r in speeds.get("codesign") or []}
     commercial = cd.get("commercial_speeds_deg_s") or {}
-    fanuc = commercial.get("fanuc_lr_mate_200id") or [None] * 3
-    yaskawa = commercial.get("yaskawa_gp4") or [None] * 3
     rows = []
     for j in sorted(set(seq) | set(co)):
         c = co.get(j, {})
         rows.append([
             j, (seq.get(j) or {}).get("peak_deg_s"), c.get("peak_deg_s"),
             cd.get("speed_target_deg_s"), "yes" if c.get("reaches_target") else "no",
-            fanuc[j - 1], yaskawa[j - 1],
+            _speed_range([s[j - 1] for s in commercial.values() if len(s) >= j]),
         ])  # fmt: skip
     return rows
 
@@ -259,14 +265,16 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
                     ("co-designed peak", "deg/s"),
                     ("target", "deg/s"),
                     ("reaches it", None),
-                    ("Fanuc LR Mate 200iD", "deg/s"),
-                    ("Yaskawa GP4", "deg/s"),
+                    ("commercial arms", "deg/s"),
                 ],
                 speed,
                 "The largest joint speed the cycle reaches (summary.json codesign.joint_speeds) "
-                "against the issue's 400 deg/s and the rated joint speeds of two commercial "
-                "small arms (issue 13's anchors). The cycle asks for what its 305 mm stroke "
-                "needs: a joint below the target may be held back by the cycle, not the drive.",
+                "against the 400 deg/s target and the range of the rated joint speeds of the "
+                "commercial small arms the validation compares with ("
+                + ", ".join(cd.get("commercial_speeds_deg_s") or {})
+                + "; their sources in the References). "
+                "The cycle asks for what its 305 mm stroke needs: a joint below the target may "
+                "be held back by the cycle, not the drive.",
             )
         )
     fig = _candidates_figure(out, cd)
