@@ -276,20 +276,23 @@ def codesign_run(tmp_path_factory):
     return summary, out
 
 
+CONTRACT_KEYS = {"cycle_time_s", "sustained_cycle_time_s", "moving_mass_kg", "parts", "gear_ratios"}
+
+
+def _contract_blocks(cd: dict) -> list[dict]:
+    """The ``sequential`` and ``codesign`` blocks of summary.json ``codesign``, after
+    checking issue 13's contract keys of the block and of each design."""
+    assert {"cycle", "sequential", "codesign", "gain"} <= set(cd)
+    for key in ("sequential", "codesign"):
+        assert CONTRACT_KEYS <= set(cd[key]), key
+    return [cd["sequential"], cd["codesign"]]
+
+
 def test_summary_holds_the_contract(codesign_run):
     _, out = codesign_run
     s = json.loads((out / "summary.json").read_text())
     cd = s["codesign"]
-    assert {"cycle", "sequential", "codesign", "gain"} <= set(cd)
-    for key in ("sequential", "codesign"):
-        d = cd[key]
-        assert {
-            "cycle_time_s",
-            "sustained_cycle_time_s",
-            "moving_mass_kg",
-            "parts",
-            "gear_ratios",
-        } <= set(d)
+    for d in _contract_blocks(cd):
         assert len(d["gear_ratios"]) == 2 and set(d["gear_ratios"]) <= {80.0, 100.0}
         assert 0 < d["cycle_time_s"] <= d["sustained_cycle_time_s"]
         assert len(d["parts"]) == 2  # the engine's own entries kept as given
@@ -436,16 +439,7 @@ def engine_run(tmp_path_factory):
 def test_the_engine_run_keeps_the_contract_and_exports_its_choice(engine_run):
     summary, out = engine_run
     cd = summary["codesign"]
-    assert {"cycle", "sequential", "codesign", "gain"} <= set(cd)
-    for key in ("sequential", "codesign"):
-        d = cd[key]
-        assert {
-            "cycle_time_s",
-            "sustained_cycle_time_s",
-            "moving_mass_kg",
-            "parts",
-            "gear_ratios",
-        } <= set(d)
+    for d in _contract_blocks(cd):
         assert len(d["parts"]) == len(d["gear_ratios"]) == 2
         assert set(d["gear_ratios"]) <= {80.0, 100.0}
     seq, co = cd["sequential"], cd["codesign"]
