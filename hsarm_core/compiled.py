@@ -51,6 +51,7 @@ FUNCTIONS: dict[str, tuple[tuple[str, ...], tuple[Callable[[int], tuple[int, ...
     "forward_dynamics": (("q", "qd", "tau"), (lambda n: (n,),)),
     "mass_and_bias": (("q", "qd"), (lambda n: (n, n), lambda n: (n,))),
     "forward_kinematics": (("q",), (lambda n: (4, 4),)),
+    "path_terms": (("q", "qd", "qdd"), (lambda n: (n,), lambda n: (n,), lambda n: (n,))),
 }
 
 
@@ -82,6 +83,14 @@ def _expressions(arm: Arm, name: str) -> tuple[list[ca.SX], list[ca.SX]]:
         outs = [mass_matrix(arm, q).T, bias_forces(arm, q, qd)]
     elif name == "forward_kinematics":
         outs = [forward_kinematics(arm, q).T]
+    elif name == "path_terms":  # tau = a u + b x + g along a path (time_optimal)
+        zero = ca.SX.zeros(n)
+        outs = [
+            inverse_dynamics(arm, q, zero, qd, gravity=False),
+            inverse_dynamics(arm, q, qd, syms["qdd"], gravity=False),
+            gravity_torques(arm, q),
+        ]
+        outs = list(ca.cse(outs))
     else:  # pragma: no cover - guarded by FUNCTIONS
         raise ModelError(f"function: unknown {name!r} (known: {', '.join(FUNCTIONS)})")
     return [syms[s] for s in FUNCTIONS[name][0]], outs
@@ -316,6 +325,23 @@ class CompiledDynamics:
         tau : ndarray, shape (n,) or (N, n) [N m]
         """
         return self._call("inverse_dynamics", q, qd, qdd)[0]
+
+    def path_terms(self, q: Any, dq: Any, ddq: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The affine torque terms of a path ``q(s)``: ``tau = a s_ddot + b s_dot^2 + g``
+        with ``a = M q'``, ``b = M q'' + C(q, q') q'``, ``g = tau_g`` ((2.2.2),
+        docs/source.md §2.1), in one compiled pass sharing the kinematics.
+
+        Parameters
+        ----------
+        q, dq, ddq : ndarray, shape (n,) or (N, n)
+            The path and its first two ``s``-derivatives [rad].
+
+        Returns
+        -------
+        a, b, g : ndarray, shape (n,) or (N, n) [N m]
+        """
+        a, b, g = self._call("path_terms", q, dq, ddq)
+        return a, b, g
 
     def bias_forces(self, q: Any, qd: Any) -> np.ndarray:
         """``C(q, qd) qd + tau_g(q)`` [N m], shape (n,) or (N, n)."""

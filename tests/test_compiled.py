@@ -157,3 +157,18 @@ def test_numpy_blocks_match_unblocked_evaluation(thesis_arm, batch):
     np.testing.assert_array_equal(T[-1000:], hc.forward_kinematics(thesis_arm, q[-1000:]))
     J = hc.jacobian(thesis_arm, q)
     np.testing.assert_array_equal(J[:1000], hc.jacobian(thesis_arm, q[:1000]))
+
+
+def test_path_terms_are_the_affine_torque_of_a_path(cd, thesis_arm, batch):
+    """``tau = a u + b x + g`` along a path: the fused terms against three NumPy
+    inverse-dynamics evaluations, and their sum against the torque at one (u, x)."""
+    q, dq, ddq = (b[:500] for b in batch)
+    arm, zero = thesis_arm, np.zeros_like(q)
+    a, b, g = cd.path_terms(q, dq, ddq)
+    g_ref = hc.inverse_dynamics(arm, q, zero, zero)
+    np.testing.assert_allclose(g, g_ref, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(a, hc.inverse_dynamics(arm, q, zero, dq) - g_ref, atol=1e-11)
+    np.testing.assert_allclose(b, hc.inverse_dynamics(arm, q, dq, ddq) - g_ref, atol=1e-11)
+    u, x = 3.0, 2.5  # s_ddot, s_dot^2: q_dot = q' sqrt(x), q_ddot = q' u + q'' x
+    tau = hc.inverse_dynamics(arm, q, dq * np.sqrt(x), dq * u + ddq * x)
+    np.testing.assert_allclose(a * u + b * x + g, tau, rtol=0, atol=1e-10)

@@ -96,8 +96,13 @@ _LINK_DYNAMICS_SIZE = 8
 _LINK_DYNAMICS_LOCK = threading.Lock()
 
 
-def _link_dynamics(arm: Arm, dynamics: str) -> Callable[..., np.ndarray]:
-    """The inverse dynamics of ``arm`` without its drives (:func:`_without_drives`)."""
+Terms = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
+
+
+def _link_dynamics(arm: Arm, dynamics: str) -> Terms:
+    """The path torque terms (:func:`_numpy_terms`) of ``arm`` without its drives
+    (:func:`_without_drives`): NumPy, or compiled in one pass
+    (:meth:`~hsarm_core.compiled.CompiledDynamics.path_terms`)."""
     key = id(arm)
     with _LINK_DYNAMICS_LOCK:
         hit = _LINK_DYNAMICS.get(key)
@@ -113,46 +118,32 @@ def _link_dynamics(arm: Arm, dynamics: str) -> Callable[..., np.ndarray]:
         _LINK_DYNAMICS.move_to_end(key)
         while len(_LINK_DYNAMICS) > _LINK_DYNAMICS_SIZE:
             _LINK_DYNAMICS.popitem(last=False)
-    return _inverse_dynamics(links, dynamics) if compiled is None else compiled.inverse_dynamics
-
-
-def _inverse_dynamics(arm: Arm, dynamics: str) -> Callable[..., np.ndarray]:
-    """``tau(q, qd, qdd)`` of the arm, batched: NumPy or the same expressions compiled."""
     if dynamics == "numpy":
-        return lambda q, qd, qdd: inverse_dynamics(arm, q, qd, qdd)
-    if dynamics == "compiled":
-        return compiled_dynamics(arm).inverse_dynamics
-    choices = ", ".join(repr(d) for d in DYNAMICS)
-    raise ModelError(f"dynamics: expected one of {choices}, got {dynamics!r}")
+        return lambda q, dq, ddq: _numpy_terms(links, q, dq, ddq)
+    return compiled.path_terms
 
 
-def _torque_terms(
-    ident: Callable[..., np.ndarray], *samples: PathSamples
-) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """``tau = a u + b x + c`` (DH joint torques) at each set of samples, by one batched
-    Newton-Euler call for all of them.
+def _numpy_terms(
+    arm: Arm, q: np.ndarray, dq: np.ndarray, ddq: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``tau = a u + b x + c`` (DH joint torques) along a path, by one batched
+    Newton-Euler call.
 
     ``a = M q'`` = ID(q, 0, q') - g, ``b = M q'' + C(q, q') q'`` = ID(q, q', q'') - g,
     ``c = g`` = ID(q, 0, 0) ((2.2.2); with the drive inertia the arm carries). ``C(q, qd) qd``
     is quadratic in ``qd``, so at any ``(u, x)`` the sum is the exact inverse-dynamics
     torque.
     """
-    q = np.concatenate([p.q for p in samples])
-    dq = np.concatenate([p.dq for p in samples])
-    ddq = np.concatenate([p.ddq for p in samples])
     zero = np.zeros_like(q)
     m = q.shape[0]
-    tau = ident(
-        np.concatenate([q, q, q]), np.concatenate([zero, dq, zero]), np.concatenate([dq, ddq, zero])
+    tau = inverse_dynamics(
+        arm,
+        np.concatenate([q, q, q]),
+        np.concatenate([zero, dq, zero]),
+        np.concatenate([dq, ddq, zero]),
     )
     g = tau[2 * m :]
-    a, b = tau[:m] - g, tau[m : 2 * m] - g
-    out, k = [], 0
-    for p in samples:
-        sl = slice(k, k + p.size)
-        out.append((a[sl], b[sl], g[sl]))
-        k += p.size
-    return out
+    return tau[:m] - g, tau[m : 2 * m] - g, g
 
 
 def _stack(rows: Sequence[Rows]) -> tuple[np.ndarray, ...]:
@@ -286,6 +277,25 @@ def _solve(
     return sol.x, sol.u, sq
 
 
+class _Subset:
+    """The samples at ``index`` of a :class:`PathSamples`, each field taken when first
+    read (a limit reads two or three of the nine)."""
+
+    def __init__(self, samples: PathSamples, index: np.ndarray):
+        self._samples, self._index = samples, index
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        value = getattr(self._samples, name)[self._index]
+        setattr(self, name, value)
+        return value
+
+    @property
+    def size(self) -> int:
+        return int(np.count_nonzero(self._index))
+
+
 def _check_state(
     chk: PathSamples,
     chk_terms: tuple[np.ndarray, ...] | None,
@@ -302,7 +312,7 @@ def _check_state(
     u_chk = u[seg_chk][pts]
     x_chk = np.maximum(x[seg_chk][pts] + 2.0 * u_chk * ds_chk[pts], 0.0)
     every = bool(changed.all())
-    sub = chk if every else PathSamples(*(getattr(chk, f)[pts] for f in PathSamples.__slots__))
+    sub = chk if every else _Subset(chk, pts)
     tau_chk = None
     if chk_terms is not None:
         ta, tb, tc = chk_terms if every else (t[pts] for t in chk_terms)
@@ -321,13 +331,17 @@ def _update_ratios(
     """Each limit's worst value/limit per segment (and at the segment's ends), on the
     segments that changed since the last solve; the others keep their stored ratios."""
     N = changed.size
+    every = bool(changed.all())
     for j, c in enumerate(ordered):
         every_point = c.ratio(state)
         every_point = every_point.reshape(-1, per_segment, every_point.shape[1])
         for store, fresh in (
             (ratios, every_point.max(axis=1)),
-            (end_ratios, every_point[:, [0, -1]].max(axis=1)),
+            (end_ratios, np.maximum(every_point[:, 0], every_point[:, -1])),
         ):
+            if every:
+                store[j] = fresh
+                continue
             full = np.zeros((N, fresh.shape[1])) if not store[j].size else store[j].copy()
             full[changed] = fresh
             store[j] = full
@@ -550,6 +564,8 @@ class PreparedPath:
     _seg_chk: np.ndarray = field(repr=False)
     _ds_chk: np.ndarray = field(repr=False)
     _dynamics: str = field(repr=False)
+    _points: PathSamples = field(repr=False)
+    _chk_index: np.ndarray = field(repr=False)
 
     @property
     def n_grid(self) -> int:
@@ -560,8 +576,7 @@ class PreparedPath:
             (self._grid_path, self._grid_terms) if which == "grid" else (self._chk, self._chk_terms)
         )
         if t is None:  # deferred by time_optimal until a limit needs the torque
-            ident = _link_dynamics(self.arm, self._dynamics)
-            g, c = _torque_terms(ident, self._grid_path, self._chk)
+            g, c = _path_terms(self.arm, self._points, self._dynamics, self._chk_index)
             object.__setattr__(self, "_grid_terms", g)
             object.__setattr__(self, "_chk_terms", c)
             t = g if which == "grid" else c
@@ -708,19 +723,49 @@ def _prepare(
     s = path_grid(path, n_grid, n)
     delta = np.diff(s)
     N = delta.size
-    grid_path = sample_path(arm, path, s, coordinates)
-    # Check points: CHECK_DENSITY per segment, both ends included.
+    # Check points: CHECK_DENSITY per segment, both ends included; a segment's end is
+    # the next one's start (and a grid point), so the path and its dynamics are
+    # evaluated once per distinct point.
     frac = np.linspace(0.0, 1.0, CHECK_DENSITY + 1)
     ds_chk = (delta[:, None] * frac[None, :]).reshape(-1)
     seg_chk = np.repeat(np.arange(N), frac.size)
-    chk = sample_path(arm, path, s[seg_chk] + ds_chk, coordinates)
+    inner = (s[:-1, None] + delta[:, None] * frac[None, :-1]).reshape(-1)
+    points = sample_path(arm, path, np.append(inner, s[-1]), coordinates)
+    chk_index = (seg_chk * CHECK_DENSITY + np.tile(np.arange(frac.size), N)).astype(np.intp)
+    grid_path = _take(points, np.arange(0, points.size, CHECK_DENSITY))
+    chk = _take(points, chk_index)
     grid_terms = chk_terms = None
     if with_dynamics:
-        ident = _link_dynamics(arm, dynamics)
-        grid_terms, chk_terms = _torque_terms(ident, grid_path, chk)
+        grid_terms, chk_terms = _path_terms(arm, points, dynamics, chk_index)
     return PreparedPath(
-        arm, path, coordinates, s, grid_path, grid_terms, chk, chk_terms, seg_chk, ds_chk, dynamics
+        arm,
+        path,
+        coordinates,
+        s,
+        grid_path,
+        grid_terms,
+        chk,
+        chk_terms,
+        seg_chk,
+        ds_chk,
+        dynamics,
+        points,
+        chk_index,
     )
+
+
+def _take(p: PathSamples, index: np.ndarray) -> PathSamples:
+    return PathSamples(*(getattr(p, f)[index] for f in PathSamples.__slots__))
+
+
+def _path_terms(
+    arm: Arm, points: PathSamples, dynamics: str, chk_index: np.ndarray
+) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
+    """The links' torque terms ``(a, b, c)`` at the grid and at the check points, from
+    one evaluation at the distinct points (every ``CHECK_DENSITY``-th is a grid point)."""
+    terms = _link_dynamics(arm, dynamics)(points.q, points.dq, points.ddq)
+    grid = tuple(t[::CHECK_DENSITY] for t in terms)
+    return grid, tuple(t[chk_index] for t in terms)
 
 
 def _time(
