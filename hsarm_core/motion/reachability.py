@@ -11,7 +11,10 @@ gamma`` (the limits at ``s_i`` and, written in ``(u_i, x_i)``, at ``s_{i+1}``).
    per-step two-variable LP of [pham2018]_ is solved in closed form by eliminating
    ``u`` (Fourier-Motzkin): ``x`` is admissible iff every lower bound of ``u`` lies
    below every upper bound, ``x + 2 d u_lo(x) <= hi_{i+1}`` for every lower bound and
-   ``x + 2 d u_hi(x) >= lo_{i+1}`` for every upper bound - each a bound on ``x``.
+   ``x + 2 d u_hi(x) >= lo_{i+1}`` for every upper bound - each a bound on ``x``. The
+   first condition, pairwise O(m^2) in the rows, is found by walking the concave
+   ``min upper - max lower`` from the ends of the x-only bounds (:func:`_walk`, O(m)
+   per step, a few steps; the same interval, ``tests/test_reachability.py``).
 2. The **greedy forward pass**: from ``x_0``, ``u_i`` is the largest admissible value
    that stays in ``K_{i+1}``; this is time-optimal for the discretised problem
    ([pham2018]_, Theorem 1).
@@ -187,6 +190,71 @@ def solve_reachability(
 
 
 @njit(cache=True, nogil=True)
+def _walk(P, Q, kind, x, stop, side):  # pragma: no cover - compiled
+    """The end of ``{x: min_up(x) >= max_lo(x)}`` nearest ``x``, walking from ``x``
+    towards ``stop`` (``side`` -1: down from the top, +1: up from the bottom).
+
+    ``f(x) = min_k (P_k x + Q_k) - max_l (P_l x + Q_l)`` (upper lines k, lower lines l)
+    is concave, so the set is an interval. At a point where ``f < 0`` the extreme
+    pair's difference ``g(x) = e - d x`` (``d = P_l - P_k``, ``e = Q_k - Q_l``) is
+    negative, and ``f <= g`` everywhere: if ``g`` grows towards ``stop`` the set lies
+    beyond its root ``e / d``, where the walk moves; if not, the set holds no point
+    between ``x`` and ``stop`` (returned: a value past ``stop``). Each step passes one
+    pair's root, so the walk ends after at most as many steps as pairs (a few in
+    practice) with the pairwise elimination's bound, in O(m) per step instead of
+    O(m^2).
+    """
+    m = P.size
+    for _ in range(m * m + 1):
+        k_best, up = -1, np.inf
+        l_best, lo = -1, -np.inf
+        for j in range(m):
+            if kind[j] == 1:
+                v = P[j] * x + Q[j]
+                if v < up:
+                    k_best, up = j, v
+            elif kind[j] == -1:
+                v = P[j] * x + Q[j]
+                if v > lo:
+                    l_best, lo = j, v
+        if k_best < 0 or l_best < 0 or up >= lo:
+            return x
+        d = P[l_best] - P[k_best]
+        e = Q[k_best] - Q[l_best]
+        if side * d >= 0.0:  # g falls (or stays) towards stop: no point on the way
+            return stop + side * (1.0 + abs(stop))
+        x_new = e / d
+        if side * (x_new - x) <= 0.0:  # rounding: the pair's root is here
+            return x
+        x = x_new
+        if side * (x - stop) > 0.0:
+            return x
+    return x
+
+
+@njit(cache=True, nogil=True)
+def _pairs(P, Q, kind, lo_x, hi_x):  # pragma: no cover - compiled
+    """The same set by pairwise elimination (each lower line below each upper line),
+    for a segment with no finite bound on ``x`` to walk from."""
+    m = P.size
+    for l in range(m):
+        if kind[l] != -1:
+            continue
+        for k in range(m):
+            if kind[k] != 1:
+                continue
+            d = P[l] - P[k]
+            e = Q[k] - Q[l]
+            if d > 0:
+                hi_x = min(hi_x, e / d)
+            elif d < 0:
+                lo_x = max(lo_x, e / d)
+            elif e < 0:
+                hi_x = -np.inf
+    return lo_x, hi_x
+
+
+@njit(cache=True, nogil=True)
 def _kernel(alpha, beta, gamma, delta, x_start, x_end, tol):  # pragma: no cover - compiled
     """Backward controllable sets and greedy forward pass (see :func:`solve_reachability`).
 
@@ -216,42 +284,14 @@ def _kernel(alpha, beta, gamma, delta, x_start, x_end, tol):  # pragma: no cover
                 lo_x = max(lo_x, g / b)
             elif g < 0:
                 hi_x = -np.inf
-        # Only [lo_x, hi_x] matters: a line beyond the extreme line at lo_x, or the one
-        # at hi_x, at both ends is never part of its envelope there (dropped: kind 2/-2).
-        if np.isfinite(hi_x) and hi_x >= lo_x:
-            for side in (1, -1):
-                for end in (lo_x, hi_x):
-                    ref, best = -1, np.inf
-                    for j in range(m):
-                        if kind[i, j] == side:
-                            v = side * (P[i, j] * end + Q[i, j])
-                            if v < best:
-                                ref, best = j, v
-                    if ref < 0:
-                        continue
-                    ra = side * (P[i, ref] * lo_x + Q[i, ref])
-                    rb = side * (P[i, ref] * hi_x + Q[i, ref])
-                    for j in range(m):
-                        if j != ref and kind[i, j] == side:
-                            va = side * (P[i, j] * lo_x + Q[i, j])
-                            vb = side * (P[i, j] * hi_x + Q[i, j])
-                            if va >= ra and vb >= rb:
-                                kind[i, j] = 2 * side
         # x with a nonempty u-interval: every lower line below every upper line
-        for l in range(m):
-            if kind[i, l] != -1:
-                continue
-            for k in range(m):
-                if kind[i, k] != 1:
-                    continue
-                d = P[i, l] - P[i, k]
-                e = Q[i, k] - Q[i, l]
-                if d > 0:
-                    hi_x = min(hi_x, e / d)
-                elif d < 0:
-                    lo_x = max(lo_x, e / d)
-                elif e < 0:
-                    hi_x = -np.inf
+        if np.isfinite(hi_x):
+            if hi_x >= lo_x:
+                hi_x = _walk(P[i], Q[i], kind[i], hi_x, lo_x, -1.0)
+            if hi_x >= lo_x:
+                lo_x = _walk(P[i], Q[i], kind[i], lo_x, hi_x, 1.0)
+        else:
+            lo_x, hi_x = _pairs(P[i], Q[i], kind[i], lo_x, hi_x)
         a_lo[i], a_hi[i] = lo_x, hi_x
     K[N, 0] = x_end
     K[N, 1] = x_end
