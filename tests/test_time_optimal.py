@@ -409,3 +409,41 @@ def test_a_path_in_actuator_coordinates_bounds_the_actuator_rates_and_torques(th
     assert _held(np.abs(phid) / VMAX) <= 1 + TOL
     assert _held(np.abs(tau) / TAU_MAX) <= 1 + TOL
     assert _held(np.abs(tau) / TAU_MAX) > 0.999
+
+
+def test_the_envelope_check_equals_the_hardware_methods_joint_by_joint(hardware):
+    """The check's stacked laws (motor torque, terminal voltage) against each joint's own
+    methods."""
+    from hsarm_core.motion.envelope import VoltageLimit, drive_efficiency, motor_torques
+
+    rng = np.random.default_rng(5)
+    hw = tuple(hardware)
+    tau = rng.normal(0.0, 20.0, (300, len(hw)))
+    w = rng.normal(0.0, 200.0, tau.shape)
+    eta = drive_efficiency(hw, w)
+    stacked = motor_torques(hw, tau, w, eta)
+    for k, h in enumerate(hw):
+        ref = hc.hardware.laws.geared_input_torque(
+            tau[:, k], w[:, k], h.ratio, eta[:, k]
+        ) + h.drive.friction_torque(w[:, k])
+        np.testing.assert_allclose(stacked[:, k], ref, rtol=1e-14, atol=1e-15)
+        np.testing.assert_allclose(
+            stacked[:, k], hc.motion.motor_torque_at(h, tau[:, k], w[:, k]), rtol=1e-14
+        )
+    # the voltage the check uses: motor.voltage(motor.current(tau_m), w)
+    from hsarm_core.motion.constraints import State
+    from hsarm_core.motion.path import PathSamples
+
+    dphi = rng.normal(size=tau.shape)
+    zeros = np.zeros_like(tau)
+    x = rng.uniform(0.0, 4.0, tau.shape[0])
+    path = PathSamples(np.zeros(tau.shape[0]), *(zeros,) * 4, zeros, zeros, dphi, zeros)
+    state = State(path, np.zeros_like(x), x, tau, np.eye(len(hw)))
+    limit = VoltageLimit(hw)
+    tau_m = limit.current.motor_torque(state)
+    for k, h in enumerate(hw):
+        wk = h.drive.input_speed(dphi[:, k]) * np.sqrt(x)
+        v = h.motor.voltage(h.motor.current(tau_m[:, k]), wk)
+        np.testing.assert_allclose(
+            limit.ratio(state)[:, k], np.abs(v) / h.amplifier.max_output_voltage, rtol=1e-13
+        )

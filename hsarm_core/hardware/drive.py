@@ -59,6 +59,8 @@ EFFICIENCY_REFERENCE_SPEED = 2000.0 * math.tau / 60.0  # 2000 rpm
 EFFICIENCY_REFERENCE_TEMPERATURE_C = 25.0
 #: Where the linear temperature correction is documented as valid [deg C].
 EFFICIENCY_TEMPERATURE_RANGE_C = (-10.0, 40.0)
+#: Speed rounding the friction's sign change [rad/s] (:meth:`HarmonicDrive.friction_torque`).
+FRICTION_SMOOTHING_SPEED = 10.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -345,7 +347,10 @@ class HarmonicDrive:
         return eta_r * self.torque_factor(output_torque)
 
     def friction_torque(
-        self, input_speed: Any, output_torque: Any = 0.0, smoothing_speed: float = 10.0
+        self,
+        input_speed: Any,
+        output_torque: Any = 0.0,
+        smoothing_speed: float = FRICTION_SMOOTHING_SPEED,
     ) -> np.ndarray:
         """Drive friction at the input with a smooth sign, for simulation [N m].
 

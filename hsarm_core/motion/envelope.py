@@ -37,8 +37,9 @@ rated point (conservative by ``T_nl``).
 No law is written here: every coefficient comes from evaluating the hardware objects'
 own methods. The voltage law is affine in current and speed, so its coefficients are
 differences of evaluations (``R = V(1, 0) - V(0, 0)``, ``Ke = V(0, 1) - V(0, 0)``), and
-a change of the law propagates; the exact check between grid points calls the methods
-themselves.
+a change of the law propagates; the exact check between grid points calls the laws the
+methods call (:mod:`hsarm_core.hardware.laws`) on the joints' parameters stacked
+(:func:`motor_torques`; equal to the methods joint by joint, tested).
 
 Two terms are not linear in ``x = s_dot^2`` and are bounded soundly:
 
@@ -64,6 +65,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from ..hardware import laws
+from ..hardware.drive import FRICTION_SMOOTHING_SPEED
 from .constraints import GridTerms, Linearisation, Rows, State, symmetric_rows
 
 __all__ = [
@@ -75,6 +77,7 @@ __all__ = [
     "drive_efficiency",
     "envelope_constraints",
     "motor_torque_at",
+    "motor_torques",
 ]
 
 #: Smallest ``x_ref / x_cap`` a tangent is taken at (an infinitely steep tangent at 0).
@@ -114,7 +117,7 @@ def motor_torque_at(h: Any, tau_act: Any, w: Any, efficiency: Any = None) -> np.
     """Motor torque ``T_in(tau_act, w) + T_f(w)`` [N m] of one joint: the actuator torque
     through the gear at its efficiency at the speed (:func:`laws.geared_input_torque
     <hsarm_core.hardware.laws.geared_input_torque>`, :func:`drive_efficiency`) plus the
-    drive's no-load friction.
+    drive's no-load friction (:meth:`HarmonicDrive.friction_torque`).
 
     Parameters
     ----------
@@ -129,7 +132,62 @@ def motor_torque_at(h: Any, tau_act: Any, w: Any, efficiency: Any = None) -> np.
     tau_act = np.asarray(tau_act, dtype=float)
     w = np.broadcast_to(np.asarray(w, dtype=float), tau_act.shape)
     eta = drive_efficiency((h,), w[..., None])[..., 0] if efficiency is None else efficiency
-    return laws.geared_input_torque(tau_act, w, h.ratio, eta) + h.drive.friction_torque(w)
+    return motor_torques((h,), tau_act[..., None], w[..., None], np.asarray(eta)[..., None])[..., 0]
+
+
+def motor_torques(
+    hardware: Sequence[Any], tau_act: np.ndarray, w: np.ndarray, efficiency: np.ndarray
+) -> np.ndarray:
+    """:func:`motor_torque_at` of every joint at once, shape (M, n) [N m].
+
+    The same laws (:func:`laws.geared_input_torque
+    <hsarm_core.hardware.laws.geared_input_torque>` and :func:`laws.drive_friction_torque
+    <hsarm_core.hardware.laws.drive_friction_torque>` with no transmitted torque, as
+    :meth:`HarmonicDrive.friction_torque` calls it) on the joints' parameters stacked.
+
+    Parameters
+    ----------
+    hardware : sequence of JointHardware, length n
+    tau_act, w, efficiency : ndarray, shape (M, n)
+        Actuator torque [N m], motor shaft speed [rad/s] and the gear efficiency there.
+    """
+    p = _stacked(tuple(hardware))
+    geared = laws.geared_input_torque(tau_act, w, p["ratio"], efficiency)
+    friction = laws.drive_friction_torque(
+        w, 0.0, p["drive_ratio"], p["no_load"], p["load_loss"], FRICTION_SMOOTHING_SPEED
+    )
+    return geared + friction
+
+
+#: The joints' parameters stacked per hardware tuple (by identity), the last few.
+_STACKED: collections.OrderedDict[int, tuple[Any, dict[str, np.ndarray]]] = (
+    collections.OrderedDict()
+)
+_STACKED_LOCK = threading.Lock()
+
+
+def _stacked(hardware: tuple[Any, ...]) -> dict[str, np.ndarray]:
+    """Per-joint parameter arrays of the laws the envelope evaluates, shape (n,)."""
+    key = id(hardware)
+    with _STACKED_LOCK:
+        hit = _STACKED.get(key)
+        if hit is not None and hit[0] is hardware:
+            return hit[1]
+    out = {
+        "ratio": np.array([h.ratio for h in hardware], dtype=float),
+        "drive_ratio": np.array([h.drive.ratio for h in hardware], dtype=float),
+        "no_load": np.array([h.drive.no_load_running_torque for h in hardware], dtype=float),
+        "load_loss": np.array([h.drive.load_loss for h in hardware], dtype=float),
+        "kt": np.array([h.motor.torque_constant for h in hardware], dtype=float),
+        "r_v": np.array([h.motor.voltage_drop_resistance for h in hardware], dtype=float),
+        "ke": np.array([h.motor.back_emf_constant for h in hardware], dtype=float),
+        "l_v": np.array([h.motor.voltage_drop_inductance for h in hardware], dtype=float),
+    }
+    with _STACKED_LOCK:
+        _STACKED[key] = (hardware, out)
+        while len(_STACKED) > 8:
+            _STACKED.popitem(last=False)
+    return out
 
 
 def _efficiency_line(hardware: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray]:
@@ -317,12 +375,9 @@ class MotorTorqueLimit:
             return self._memo["tau_m"]
         tau = _actuator(state.torque, state.actuator_matrix)
         e0, sigma = self._line
-        out = np.empty_like(tau)
         speeds = _speeds(self.hardware, state.path.dphi) * state.sd
-        for k, h in enumerate(self.hardware):
-            w = speeds[:, k]
-            eta = e0[k] - sigma[k] * np.abs(w)  # the law, linear in the speed
-            out[:, k] = motor_torque_at(h, tau[:, k], w, eta)
+        eta = e0 - sigma * np.abs(speeds)  # the law, linear in the speed
+        out = motor_torques(self.hardware, tau, speeds, eta)
         self._memo.update(state=state, tau_m=out)
         return out
 
@@ -464,12 +519,13 @@ class VoltageLimit:
         )
 
     def ratio(self, state: State) -> np.ndarray:
+        # motor.voltage(motor.current(tau_m), w) of every joint: the laws the methods
+        # call, on the joints' parameters stacked
         tau_m = self.current.motor_torque(state)
-        out = np.empty_like(tau_m)
+        p = _stacked(self.hardware)
         speeds = _speeds(self.hardware, state.path.dphi) * state.sd
-        for j, h in enumerate(self.hardware):
-            w = speeds[:, j]
-            out[:, j] = h.motor.voltage(h.motor.current(tau_m[:, j]), w)
+        current = laws.motor_current(tau_m, p["kt"])
+        out = laws.terminal_voltage(current, speeds, p["r_v"], p["ke"], p["l_v"], 0.0)
         return np.abs(out) / self.limit
 
 
