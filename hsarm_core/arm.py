@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import threading
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -62,6 +63,11 @@ __all__ = [
 ]
 
 _PRESET_DIR = Path(__file__).parent / "data" / "arms"
+#: The parallel drives whose loops were checked, with the DH rows and joints they were
+#: checked with (by identity: a copy that changes only bodies, tool or gravity,
+#: :meth:`Arm.with_payload`, shares them and need not sample the loops again).
+_CHECKED_DRIVES: dict[tuple[int, int, int], tuple[Any, Any, Any]] = {}
+_CHECKED_LOCK = threading.Lock()
 
 
 def rot_x(angle: float) -> np.ndarray:
@@ -346,7 +352,16 @@ class Arm:
                     f"bodies.{b.name}.frame: unknown frame {b.frame!r} (known: {', '.join(sorted(frame_names))})"
                 )
         if self.drive is not None:
-            self._check_drive()
+            key = (id(self.drive), id(self.dh), id(self.joints))
+            refs = (self.drive, self.dh, self.joints)
+            with _CHECKED_LOCK:
+                seen_drive = _CHECKED_DRIVES.get(key)
+            if seen_drive is None or any(a is not b for a, b in zip(seen_drive, refs)):
+                self._check_drive()
+                with _CHECKED_LOCK:
+                    _CHECKED_DRIVES[key] = refs
+                    while len(_CHECKED_DRIVES) > 32:
+                        del _CHECKED_DRIVES[next(iter(_CHECKED_DRIVES))]
 
     # -- structure -------------------------------------------------------------
     @property

@@ -377,12 +377,34 @@ class CycleTiming:
     leg_names: tuple[str, ...]
     polylines: tuple[ToolPolyline, ...]
     legs: tuple[TimeOptimalTrajectory, ...]
-    trajectory: Trajectory
+    _trajectory: Trajectory | None = field(default=None, init=False, repr=False)
+
+    def _pieces(self) -> list[TimeOptimalTrajectory | float]:
+        """The legs with the dwells after the way out and after the way back."""
+        pieces: list[TimeOptimalTrajectory | float] = []
+        half = len(self.legs) // 2
+        for k, leg in enumerate(self.legs):
+            pieces.append(leg)
+            if k + 1 in (half, len(self.legs)):
+                pieces.append(self.dwell)
+        return pieces
+
+    @property
+    def trajectory(self) -> Trajectory:
+        """The whole cycle as one :class:`~hsarm_core.Trajectory` (built when first read)."""
+        if self._trajectory is None:
+            pieces = [p if isinstance(p, float) else p.to_trajectory() for p in self._pieces()]
+            object.__setattr__(self, "_trajectory", concatenate_moves(pieces, "standard_cycle"))
+        return self._trajectory
 
     @property
     def cycle_time(self) -> float:
-        """Moves plus both dwells [s]."""
-        return float(self.trajectory.duration)
+        """Moves plus both dwells [s] (the duration of :attr:`trajectory`, summed in the
+        same order)."""
+        t = 0.0
+        for p in self._pieces():
+            t += p if isinstance(p, float) else p.duration
+        return float(t)
 
     @property
     def converged(self) -> bool:
@@ -562,12 +584,6 @@ class PreparedCycle:
             _time(leg, velocity, acceleration, torque, hardware, 0.0, 0.0, built)
             for leg in self.legs
         )
-        pieces: list[Trajectory | float] = []
-        half = len(legs) // 2
-        for k, leg in enumerate(legs):
-            pieces.append(leg.to_trajectory())
-            if k + 1 in (half, len(legs)):
-                pieces.append(dwell)
         g = self.geometry
         return CycleTiming(
             arm=self.arm,
@@ -579,7 +595,6 @@ class PreparedCycle:
             leg_names=g.leg_names,
             polylines=g.polylines,
             legs=legs,
-            trajectory=concatenate_moves(pieces, "standard_cycle"),
         )
 
 

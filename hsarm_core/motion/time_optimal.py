@@ -332,18 +332,20 @@ def _update_ratios(
     segments that changed since the last solve; the others keep their stored ratios."""
     N = changed.size
     every = bool(changed.all())
-    for j, c in enumerate(ordered):
-        every_point = c.ratio(state)
-        every_point = every_point.reshape(-1, per_segment, every_point.shape[1])
-        for store, fresh in (
-            (ratios, every_point.max(axis=1)),
-            (end_ratios, np.maximum(every_point[:, 0], every_point[:, -1])),
-        ):
+    fresh = [c.ratio(state) for c in ordered]
+    widths = np.cumsum([0] + [f.shape[1] for f in fresh])
+    # one reduction over the check points of each segment for every limit's columns
+    every_point = np.concatenate(fresh, axis=1).reshape(-1, per_segment, int(widths[-1]))
+    worst = every_point.max(axis=1)
+    ends = np.maximum(every_point[:, 0], every_point[:, -1])
+    for j in range(len(ordered)):
+        cols = slice(int(widths[j]), int(widths[j + 1]))
+        for store, new in ((ratios, worst[:, cols]), (end_ratios, ends[:, cols])):
             if every:
-                store[j] = fresh
+                store[j] = new
                 continue
-            full = np.zeros((N, fresh.shape[1])) if not store[j].size else store[j].copy()
-            full[changed] = fresh
+            full = np.zeros((N, new.shape[1])) if not store[j].size else store[j].copy()
+            full[changed] = new
             store[j] = full
 
 
