@@ -20,7 +20,7 @@ class with these two methods; the hardware envelope is in :mod:`.envelope`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar, Protocol
 
 import numpy as np
@@ -79,11 +79,11 @@ class State:
     x: np.ndarray
     torque: np.ndarray | None
     actuator_matrix: np.ndarray
+    #: ``s_dot = sqrt(x)`` [1/s], shape (M, 1) to broadcast over joints.
+    sd: np.ndarray = field(init=False, repr=False)
 
-    @property
-    def sd(self) -> np.ndarray:
-        """``s_dot = sqrt(x)`` [1/s], shape (M, 1) to broadcast over joints."""
-        return np.sqrt(np.maximum(self.x, 0.0))[:, None]
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "sd", np.sqrt(np.maximum(self.x, 0.0))[:, None])
 
 
 @dataclass(frozen=True, slots=True)

@@ -339,19 +339,12 @@ class MotorTorqueLimit:
         # it works against the limit). Back-driven, eta |tau| / N is less: the same rows.
         if lin is None:
             raise ValueError("MotorTorqueLimit.rows: needs a Linearisation (the sqrt(x) term)")
-        P, dphi = terms.actuator_matrix, terms.path.dphi
-        hw = self.hardware
-        N = np.array([h.ratio for h in hw])
-        e0, sigma = self._line
-        k = 1.0 / (N * e0)
-        a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
-        f = self.friction_bounds(dphi, lin.x_cap)
-        f_hi, f_lo = np.maximum(f, 0.0), np.minimum(f, 0.0)
+        a, b, c, f_hi, f_lo, g_up, g_dn = self._fixed_terms(terms, lin.x_cap)
         T = self.limit
-        speed = np.abs(_speeds(hw, dphi))
+        sigma = self._line[1]
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
-        up = _sqrt_pieces(sigma / e0 * speed * (T - f_hi), xr, xc)
-        dn = _sqrt_pieces(sigma / e0 * speed * (T + f_lo), xr, xc)
+        up = _sqrt_pieces(g_up, xr, xc)
+        dn = _sqrt_pieces(g_dn, xr, xc)
         n = a.shape[1]
         alpha, beta = [a, -a], [b + up[0], -b + dn[0]]
         fixed = [-c - f_hi - up[1], c + f_lo - dn[1]]
@@ -367,6 +360,34 @@ class MotorTorqueLimit:
             joint=np.tile(np.arange(n), len(alpha)),
             name=self.name,
         )
+
+    def _fixed_terms(self, terms: GridTerms, x_cap: np.ndarray) -> tuple[np.ndarray, ...]:
+        """The rows' parts that do not depend on the linearisation point (the last
+        terms' kept: each solve of one timing re-linearises the same grid)."""
+        m = self._memo
+        if m.get("r_terms") is terms and m.get("r_cap") is x_cap:
+            return m["r"]
+        P, dphi = terms.actuator_matrix, terms.path.dphi
+        hw = self.hardware
+        N = np.array([h.ratio for h in hw])
+        e0, sigma = self._line
+        k = 1.0 / (N * e0)
+        a, b, c = (_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
+        f = self.friction_bounds(dphi, x_cap)
+        f_hi, f_lo = np.maximum(f, 0.0), np.minimum(f, 0.0)
+        T = self.limit
+        speed = np.abs(_speeds(hw, dphi))
+        out = (
+            a,
+            b,
+            c,
+            f_hi,
+            f_lo,
+            sigma / e0 * speed * (T - f_hi),
+            sigma / e0 * speed * (T + f_lo),
+        )
+        m.update(r_terms=terms, r_cap=x_cap, r=out)
+        return out
 
     def motor_torque(self, state: State) -> np.ndarray:
         """``tau_m`` [N m], shape (M, n), with the friction at the actual speed (the last
@@ -401,20 +422,28 @@ class DriveTorqueLimit:
     needs_linearisation: ClassVar[bool] = False
     speed_only: ClassVar[bool] = False
 
+    _limit: np.ndarray = field(init=False, repr=False)
+    _J: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        limit = np.array([h.drive.repeated_peak_torque for h in self.hardware])
+        object.__setattr__(self, "_limit", limit)
+        object.__setattr__(self, "_J", np.array([h.reflected_inertia for h in self.hardware]))
+
     @property
     def limit(self) -> np.ndarray:
-        return np.array([h.drive.repeated_peak_torque for h in self.hardware])
+        return self._limit
 
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
         P, p = terms.actuator_matrix, terms.path
-        J = np.array([h.reflected_inertia for h in self.hardware])
+        J = self._J
         a = _actuator(terms.torque_a, P) - J * p.dphi
         b = _actuator(terms.torque_b, P) - J * p.ddphi
         return symmetric_rows(self.name, a, b, _actuator(terms.torque_c, P), self.limit)
 
     def ratio(self, state: State) -> np.ndarray:
         p = state.path
-        J = np.array([h.reflected_inertia for h in self.hardware])
+        J = self._J
         phidd = p.dphi * state.u[:, None] + p.ddphi * state.x[:, None]
         out = _actuator(state.torque, state.actuator_matrix) - J * phidd
         return np.abs(out) / self.limit
@@ -458,8 +487,10 @@ class VoltageLimit:
     current: MotorTorqueLimit | None = field(default=None, repr=False)
     _coef: tuple[np.ndarray, ...] = field(init=False, repr=False)
     _limit: np.ndarray = field(init=False, repr=False)
+    _memo: dict[str, Any] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "_memo", {})
         if self.current is None:
             object.__setattr__(self, "current", MotorTorqueLimit(tuple(self.hardware)))
         object.__setattr__(self, "_coef", self._coefficients())
@@ -487,24 +518,15 @@ class VoltageLimit:
     def rows(self, terms: GridTerms, lin: Linearisation | None) -> Rows:
         if lin is None:
             raise ValueError("VoltageLimit.rows: needs a Linearisation (the sqrt(x) term)")
-        P, dphi = terms.actuator_matrix, terms.path.dphi
-        N = np.array([h.ratio for h in self.hardware])
-        eta = _eta_bound(self.hardware, self.current._line, dphi, lin.x_cap)
-        rc, off, ke = self._coef
-        f = self.current.friction_bounds(dphi, lin.x_cap)
-        hi, lo = off + np.maximum(rc * f, 0.0), off + np.minimum(rc * f, 0.0)
-        g = ke * _speeds(self.hardware, dphi)
+        g, hi, lo, sides = self._fixed_terms(terms, lin.x_cap)
         xr, xc = lin.x_ref[:, None], lin.x_cap[:, None]
         up = _sqrt_pieces(g, xr, xc)  # + g sqrt(x) on the upper side
         dn = _sqrt_pieces(-g, xr, xc)  # - g sqrt(x) on the lower side
-        n = N.size
+        n = g.shape[1]
         al, be, fx = [], [], []
         # T_in = k tau_act with k = 1 / (N eta) (driving) or eta / N (back-driven): the
         # rows hold for both, so for the one that applies
-        for k in (rc / (N * eta), rc * eta / N):
-            a, b, c = (
-                _actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c)
-            )
+        for a, b, c in sides:
             al += [a, a, -a, -a]
             be += [b + up[0], b + up[2], -b + dn[0], -b + dn[2]]
             fx += [-c - hi - up[1], -c - hi - up[3], c + lo - dn[1], c + lo - dn[3]]
@@ -517,6 +539,27 @@ class VoltageLimit:
             joint=np.tile(np.arange(n), len(al)),
             name=self.name,
         )
+
+    def _fixed_terms(self, terms: GridTerms, x_cap: np.ndarray) -> tuple[Any, ...]:
+        """The rows' parts that do not depend on the linearisation point (the last
+        terms' kept: each solve of one timing re-linearises the same grid)."""
+        m = self._memo
+        if m.get("terms") is terms and m.get("cap") is x_cap:
+            return m["out"]
+        P, dphi = terms.actuator_matrix, terms.path.dphi
+        N = np.array([h.ratio for h in self.hardware])
+        eta = _eta_bound(self.hardware, self.current._line, dphi, x_cap)
+        rc, off, ke = self._coef
+        f = self.current.friction_bounds(dphi, x_cap)
+        hi, lo = off + np.maximum(rc * f, 0.0), off + np.minimum(rc * f, 0.0)
+        g = ke * _speeds(self.hardware, dphi)
+        sides = tuple(
+            tuple(_actuator(t, P) * k for t in (terms.torque_a, terms.torque_b, terms.torque_c))
+            for k in (rc / (N * eta), rc * eta / N)
+        )
+        out = (g, hi, lo, sides)
+        m.update(terms=terms, cap=x_cap, out=out)
+        return out
 
     def ratio(self, state: State) -> np.ndarray:
         # motor.voltage(motor.current(tau_m), w) of every joint: the laws the methods
