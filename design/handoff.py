@@ -43,14 +43,16 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from hsarm_core import backend as B
 from hsarm_core.arm import Arm, Body, DriveFrame, LoopClosure, ParallelDrive, rot_z
 from hsarm_core.errors import ModelError
 from hsarm_core.materials import material
-from hsarm_core.members import COUNTERWEIGHT_MATERIAL, Member
+from hsarm_core.members import COUNTERWEIGHT_MATERIAL, MassProperties, Member, point_mass
 from hsarm_core.shapes import cylinder_of_mass
 
 from .mechanisms import LinkSpec, Mechanism, Segment, get_mechanism
@@ -58,20 +60,17 @@ from .mechanisms import LinkSpec, Mechanism, Segment, get_mechanism
 if TYPE_CHECKING:
     from .problem import DesignProblem
 
-__all__ = ["DRIVE_ROLES", "design_to_arm", "designed_arm", "drive_body_names"]
+__all__ = [
+    "DRIVE_ROLES",
+    "LinkPlacement",
+    "design_to_arm",
+    "designed_arm",
+    "drive_body_names",
+    "link_placements",
+]
 
 DRIVE_ROLES = ("upper_arm", "crank", "coupler", "forearm")
 """Base-arm body roles that belong to the joint-2/3 drive (replaced or dropped)."""
-
-
-def _scaled_inertia(base: Body | None, I: float, long_axis: int) -> np.ndarray:
-    if I < 0:
-        raise ModelError(f"params: inertia must be >= 0 [kg m^2], got {I:g}")
-    if base is not None and base.inertia[2, 2] > 0:
-        return np.asarray(base.inertia) * (I / base.inertia[2, 2])
-    d = np.full(3, I)
-    d[long_axis] = 0.1 * I
-    return np.diag(d)
 
 
 class _Frames:
@@ -167,6 +166,113 @@ def _member_bodies(
     )
 
 
+@dataclass(frozen=True, eq=False)
+class LinkPlacement:
+    """Where a mechanism link's bodies go in the handed-off arm (module docstring).
+
+    Attributes
+    ----------
+    link : LinkSpec
+    name : str
+        Its body's name (the base arm's body of its role, else the role or ``link_<id>``).
+    frame : str
+        The arm frame that carries it (``link2``, ``link3`` or a drive frame).
+    axis : ndarray, shape (3,)
+        The link's direction in that frame (its centre of mass at ``g axis``).
+    z : float [m]
+        Out-of-plane offset (the base body's centre of mass ``z``).
+    base_inertia : ndarray, shape (3, 3) or None
+        The base body's inertia, whose shape a lumped link keeps (scaled to its ``Izz = I``; a new body ``diag(0.1 I, I, I)``, long axis first).
+    """
+
+    link: LinkSpec
+    name: str
+    frame: str
+    axis: np.ndarray
+    z: float
+    base_inertia: np.ndarray | None
+
+    def lumped(self, p: Mapping[str, Any]) -> MassProperties:
+        """The lumped link's body ``(m, g axis + z, I-scaled inertia)``, over the scalar backend."""
+        lk = self.link
+        m, g, I = p[lk.mass], p[lk.offset], p[lk.inertia]
+        if not B.is_casadi(I) and float(I) < 0:
+            raise ModelError(f"params: inertia must be >= 0 [kg m^2], got {float(I):g}")
+        com = tuple(
+            B.add(B.mul(float(self.axis[i]), g), self.z if i == 2 else 0.0) for i in range(3)
+        )
+        base = self.base_inertia
+        if base is not None and base[2, 2] > 0:
+            shape = base / base[2, 2]
+        else:
+            shape = np.diag(np.full(3, 1.0))
+            shape[int(np.argmax(np.abs(self.axis))), int(np.argmax(np.abs(self.axis)))] = 0.1
+        inertia = tuple(tuple(B.mul(float(shape[i, j]), I) for j in range(3)) for i in range(3))
+        return MassProperties(m, com, inertia)
+
+    def counterweight(self, p: Mapping[str, Any]) -> MassProperties:
+        """The counterweight's point mass ``mc`` at ``-rc axis + z`` (scalar backend)."""
+        lk = self.link
+        rc = p[lk.counterweight_distance]
+        pos = tuple(
+            B.add(B.mul(-float(self.axis[i]), rc), self.z if i == 2 else 0.0) for i in range(3)
+        )
+        return point_mass(p[lk.counterweight_mass], pos)
+
+    def member_properties(self, member: Member) -> MassProperties:
+        """A member link's tube and mounted parts in the arm frame (the sum of its bodies)."""
+        R = rot_z(math.atan2(self.axis[1], self.axis[0]))
+        return member.mass_properties().transformed(R, (0.0, 0.0, self.z))
+
+
+def _placements(
+    base_arm: Arm, mech: Mechanism, p: Mapping[str, Any]
+) -> tuple[_Frames, list[LinkPlacement]]:
+    """The drive frames and each link's placement (``p``: the lengths as numbers)."""
+    n = base_arm.n_joints
+    e2, e3 = np.eye(n)[1], np.eye(n)[2]
+    off3 = mech.elbow_offset - math.pi / 2
+    coef = {0: (e2, 0.0), 1: (e2 + e3, off3)}  # absolute angles in DH coordinates
+    frames = _Frames(p, coef)
+    base_by_role = {b.role: b for b in base_arm.bodies if b.role}
+    fa, upper = mech.forearm_link, _upper_arm(mech)
+    out = []
+    for lk in mech.links:
+        base_b = base_by_role.get(lk.role) if lk.role else None
+        name = base_b.name if base_b is not None else (lk.role or f"link_{lk.id}")
+        if lk is upper:
+            frame, axis = "link2", np.array([1.0, 0.0, 0.0])
+        elif lk is fa:
+            frame, axis = "link3", np.array([0.0, -1.0, 0.0])  # the forearm along -y3
+        else:
+            frame = frames.at(lk.angle, lk.pivot, name if not base_b else base_b.frame)
+            axis = np.array([lk.direction, 0.0, 0.0])
+        z = float(base_b.com[2]) if base_b is not None else 0.0
+        inertia = None if base_b is None else np.asarray(base_b.inertia, dtype=float)
+        out.append(LinkPlacement(lk, name, frame, axis, z, inertia))
+    return frames, out
+
+
+def link_placements(
+    base_arm: Arm, mechanism: Mechanism, params: Mapping[str, Any]
+) -> list[LinkPlacement]:
+    """Each link's :class:`LinkPlacement` in :func:`design_to_arm`'s arm.
+
+    ``params`` may hold CasADi symbols, but the lengths must be numbers (they place the
+    drive frames).
+    """
+    _check_base(base_arm)
+    p = dict(mechanism.resolve(params))
+    for lk in mechanism.links:
+        for name in (lk.length, *(s.length for s in lk.pivot)):
+            if B.is_casadi(p[name]):
+                raise ModelError(
+                    f"params: {name} must be fixed (a number) to place the drive frames"
+                )
+            p[name] = float(p[name])
+    return _placements(base_arm, mechanism, p)[1]
+
+
 def design_to_arm(
     base_arm: Arm,
     mechanism: Mechanism | str,
@@ -207,11 +313,8 @@ def design_to_arm(
     p = {k: float(v) for k, v in mech.resolve(params).items()}
     fa, upper = mech.forearm_link, _upper_arm(mech)
     n = base_arm.n_joints
-    e2, e3 = np.eye(n)[1], np.eye(n)[2]
     off3 = mech.elbow_offset - math.pi / 2
-    coef = {0: (e2, 0.0), 1: (e2 + e3, off3)}  # absolute angles in DH coordinates
-    frames = _Frames(p, coef)
-    base_by_role = {b.role: b for b in base_arm.bodies if b.role}
+    frames, places = _placements(base_arm, mech, p)
     mech_roles = {lk.role for lk in mech.links}
     bodies = [
         b
@@ -219,28 +322,16 @@ def design_to_arm(
         if b.role not in set(DRIVE_ROLES) | mech_roles | {"counterweight"}
     ]
     link_frames: dict[str, tuple[str, np.ndarray]] = {}
-    for lk in mech.links:
-        base_b = base_by_role.get(lk.role) if lk.role else None
-        name = base_b.name if base_b is not None else (lk.role or f"link_{lk.id}")
-        if lk is upper:
-            frame, axis = "link2", np.array([1.0, 0.0, 0.0])
-        elif lk is fa:
-            frame, axis = "link3", np.array([0.0, -1.0, 0.0])  # the forearm along -y3
-        else:
-            frame = frames.at(lk.angle, lk.pivot, name if not base_b else base_b.frame)
-            axis = np.array([lk.direction, 0.0, 0.0])
+    for pl in places:
+        lk, name, frame, axis, z = pl.link, pl.name, pl.frame, pl.axis, pl.z
         link_frames[lk.id] = (frame, axis)
-        z = float(base_b.com[2]) if base_b is not None else 0.0
-        long_axis = int(np.argmax(np.abs(axis)))
         if lk.id in members:
             bodies.extend(_member_bodies(lk, members[lk.id], p, name, frame, axis, z))
         else:
+            m, c, inertia = pl.lumped(p).numeric()
             bodies.append(
-                Body(
-                    name=name, frame=frame, mass=p[lk.mass], com=p[lk.offset] * axis + [0.0, 0.0, z],
-                    inertia=_scaled_inertia(base_b, p[lk.inertia], long_axis), role=lk.role,
-                    source=f"design: {mech.name} parameters",
-                )
+                Body(name=name, frame=frame, mass=m, com=c, inertia=inertia, role=lk.role,
+                     source=f"design: {mech.name} parameters")
             )  # fmt: skip
         mc, rc = p[lk.counterweight_mass], p[lk.counterweight_distance]
         if mc > 0:

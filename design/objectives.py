@@ -274,6 +274,8 @@ class Evaluation:
     members : sequence of design.link_members.MemberLink, optional
         The links given as members (their sections: the natural-frequency constraint's
         link springs); their sizes are in :attr:`design_parameters`.
+    arm_frequency : design.arm_frequency.ArmFrequencyModel, optional
+        Needed by the all-joint natural-frequency constraint.
 
     Quantities are computed once and cached (``H``, ``cartesian``, ``power``).
     """
@@ -289,9 +291,11 @@ class Evaluation:
         rotor_inertias: Sequence[float] | None = None,
         whole_arm: WholeArmModel | None = None,
         members: Sequence[Any] = (),
+        arm_frequency: Any = None,
     ):
         self.mechanism = mechanism
         self.whole_arm = whole_arm
+        self.arm_frequency = arm_frequency
         self.members = tuple(members)
         self.design_parameters: dict[str, Any] = dict(params)
         self.params = mechanism.resolve(params)
@@ -968,66 +972,87 @@ def _first_frequency_2x2(H: InertiaEntries, k: Sequence[Any]) -> Any:
 
 @dataclass(frozen=True)
 class NaturalFrequencyLimit(ConstraintSpec):
-    """First natural frequency of the joints 2-3 drive ``>= min_frequency_hz``.
+    """First natural frequency of the arm ``>= min_frequency_hz``.
 
-    ``K v = w^2 H v`` with H the joints 2-3 inertia in actuator coordinates (the whole
-    arm's, :mod:`design.whole_arm`, at every point, wrist sample and payload sample, when
-    the evaluation has a whole-arm model, else the drive links' (2.5.1)-(2.5.3)) and
-    ``K = diag(1 / c2, 1 / c3)``, the compliance of each actuator the model of
-    :mod:`hsarm_core.stiffness` (the summary's): the drive at its stiffness ``k_j``
-    [N m/rad] (the harmonic drive's softest slope K1: its tangent at zero torque) **in
-    series** with the link members it carries (a :class:`~hsarm_core.stiffness.LinkBeam`
-    ``3 E I / L`` of the upper arm on actuator 2 and of the forearm on actuator 3; a
-    parallel drive's :class:`~hsarm_core.stiffness.CouplerPath` s on actuator 3: levers'
-    bending and the coupler's stretch at the transmission angle, paths in parallel),
-    ``c_j = 1 / k_j + c_link,j`` by :func:`hsarm_core.stiffness.link_compliances`, the
-    springs from :func:`design.link_members.member_springs` (the same map as the
-    summary's ``hsarm.arm_measures.member_links``). The member sizes enter symbolically,
-    so IPOPT gets exact derivatives. A link **given lumped** (no section, the thesis
-    study) is **rigid** here, as in the summary: with no member links ``K = diag(k2, k3)``,
-    the behaviour before member links. The wrist and the base are locked (rigid); the
-    reflected rotor inertia is left out of H: with the motor held by its servo loop the
-    rotor is on the far side of the spring. So the value equals
-    :func:`hsarm_core.stiffness.first_natural_frequency` of the designed arm with joints
-    1 and 4-6 rigid, drives 2-3 at ``k`` and the same links (tested to 1e-9); the
-    summary's figure differs only by the flexible base and wrist drives and the tangent
-    stiffness at the static torque (stiffer than K1). Smooth form: the pivots of
-    ``K - w_min^2 H`` (:func:`hsarm_core.stiffness.frequency_margins`, Sylvester's law of
-    inertia) ``>= 0`` at every point, scaled by ``k``.
+    ``modes='all'`` (the default): **every joint** flexible, the summary's figure
+    (``mechanisms.<name>.stiffness.first_natural_frequency_hz``). ``K v = w^2 M v`` with
+    M the complete arm's mass matrix in actuator coordinates (drive links, wrist
+    bodies, tool and the largest payload; rotors beyond the springs) and
+    ``K = diag(1 / c_j)``, each drive at its softest slope K1 in series with the link
+    members it carries, at every workspace point and wrist sample; the model,
+    :class:`design.arm_frequency.ArmFrequencyModel` (``Evaluation.arm_frequency``,
+    ``DesignProblem.arm_frequency``), holds the drives' K1 (``stiffness_nm_per_rad`` is
+    left empty) and says why the constraint is the pivots of ``K - w_min^2 M`` and why
+    K1 and the largest payload. The value equals
+    :func:`hsarm_core.stiffness.first_natural_frequency` of the designed arm
+    (``drive_torque='zero'``, the summary's call) to rounding (tested to 1e-9).
+
+    ``modes='joints_2_3'``: the modes of the joints 2-3 drive alone, base and wrist
+    locked. ``K v = w^2 H v`` with H the joints 2-3 inertia in actuator coordinates
+    (the whole arm's, :mod:`design.whole_arm`, at every point, wrist sample and payload
+    sample, when the evaluation has a whole-arm model, else the drive links'
+    (2.5.1)-(2.5.3); the reflected rotor inertia left out) and ``K = diag(1 / c2, 1 /
+    c3)``, ``c_j = 1 / k_j + c_link,j`` (:func:`hsarm_core.stiffness.link_compliances`
+    of :func:`design.link_members.member_springs`: the upper arm's and the forearm's
+    ``3 E I / L`` and a parallel drive's coupler paths), ``k = stiffness_nm_per_rad``
+    (two values: K1 of joints 2 and 3). It equals ``first_natural_frequency`` of the
+    designed arm with joints 1 and 4-6 rigid (tested to 1e-9); it does not see the base
+    and wrist modes, which can set the arm's first frequency. The 2 x 2 value in closed
+    form. A link **given lumped** (no section) is rigid in both, as in the summary.
+    Smooth form of both: the pivots of ``K - w_min^2 M`` (:func:`hsarm_core.stiffness.frequency_margins`,
+    Sylvester's law of inertia) ``>= 0`` at every point, each scaled by its drive's k.
     """
 
     kind: ClassVar[str] = "natural_frequency"
     min_frequency_hz: float = 0.0
-    stiffness_nm_per_rad: tuple[float, float] = (math.inf, math.inf)
+    stiffness_nm_per_rad: tuple[float, ...] = ()
+    modes: Literal["all", "joints_2_3"] = "all"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.min_frequency_hz) and self.min_frequency_hz > 0):
             raise ModelError(
                 f"natural_frequency.min_frequency_hz: must be > 0, got {self.min_frequency_hz!r}"
             )
+        if self.modes not in ("all", "joints_2_3"):
+            raise ModelError(
+                f"natural_frequency.modes: expected 'all' or 'joints_2_3', got {self.modes!r}"
+            )
         k = tuple(float(v) for v in self.stiffness_nm_per_rad)
-        if len(k) != 2 or not all(math.isfinite(v) and v > 0 for v in k):
+        if self.modes == "all" and k:
+            raise ModelError(
+                "natural_frequency.stiffness_nm_per_rad: modes 'all' takes the drives' K1 "
+                f"from the all-joint model (ArmFrequencyModel.stiffness), got {k}"
+            )
+        if self.modes == "joints_2_3" and (
+            len(k) != 2 or not all(math.isfinite(v) and v > 0 for v in k)
+        ):
             raise ModelError(
                 f"natural_frequency.stiffness_nm_per_rad: expected 2 finite values > 0, got {k}"
             )
         object.__setattr__(self, "stiffness_nm_per_rad", k)
 
     def stiffnesses(self, ev: Evaluation, view: Evaluation) -> list[Any]:
-        """``[1 / c2, 1 / c3]`` [N m/rad] at the points of ``view`` (class docstring)."""
+        """``[1 / c2, 1 / c3]`` [N m/rad] at the points of ``view`` (joints 2-3 modes)."""
         from hsarm_core.stiffness import link_compliances
 
-        from .link_members import member_springs
-
         k = self.stiffness_nm_per_rad
-        if not ev.members:
-            return list(k)
-        links, _ = member_springs(ev.mechanism, ev.members, ev.design_parameters)
+        links = self._links(ev)
         if not links:
             return list(k)
         c = link_compliances(links, [view.theta1, view.theta2, view.theta3])
         return [1.0 / B.add(1.0 / kj, cj) for kj, cj in zip(k, c[1:3], strict=True)]
 
+    @staticmethod
+    def _links(ev: Evaluation) -> list[Any]:
+        from .link_members import member_springs
+
+        if not ev.members:
+            return []
+        return member_springs(ev.mechanism, ev.members, ev.design_parameters)[0]
+
     def entries(self, ev: Evaluation) -> list[ConstraintEntry]:
+        if self.modes == "all":
+            return self._all_entries(ev)
         from hsarm_core.stiffness import frequency_margins
 
         k = self.stiffness_nm_per_rad
@@ -1047,6 +1072,43 @@ class NaturalFrequencyLimit(ConstraintSpec):
         label = "first natural frequency of joints 2-3"
         return [ConstraintEntry(self.kind, label, value, float(self.min_frequency_hz), ">=",
                                 "Hz", le=tuple(le))]  # fmt: skip
+
+    def _all_entries(self, ev: Evaluation) -> list[ConstraintEntry]:
+        """The all-joint rows (:mod:`design.arm_frequency`); the value with NumPy only."""
+        from hsarm_core.stiffness import first_frequencies, frequency_margins
+
+        model = ev.arm_frequency
+        if model is None:
+            raise ModelError(
+                "natural_frequency: modes 'all' needs the all-joint model "
+                "(DesignProblem.arm_frequency, design.arm_frequency.arm_frequency_model)"
+            )
+        model.check_lengths(ev.params)
+        p = {**ev.params, **ev.design_parameters}
+        members = {ml.link: ml.member(ev.mechanism, p) for ml in ev.members}
+        pi = model.frame_parameters(ev.mechanism, ev.params, members)
+        c = model.compliances(self._links(ev), ev.symbolic)
+        M = model.mass_entries(pi)
+        D = frequency_margins(_Rows(M), [1.0 / cj for cj in c], self.min_frequency_hz)
+        le = tuple(-d / kj for d, kj in zip(D, model.stiffness, strict=True))
+        if ev.symbolic:
+            value: Any = math.nan  # reported with NumPy (DesignProblem.evaluate)
+        else:
+            cn = np.stack([np.broadcast_to(np.asarray(x, float), (model.n_points,)) for x in c], 1)
+            value = float(np.min(first_frequencies(cn, model.mass_matrices(pi))))
+        label = "first natural frequency of the arm (all joints)"
+        return [ConstraintEntry(self.kind, label, value, float(self.min_frequency_hz), ">=",
+                                "Hz", le=le)]  # fmt: skip
+
+
+class _Rows:
+    """A matrix given as rows of entries, indexable ``[i, j]`` (for frequency_margins)."""
+
+    def __init__(self, rows: list[list[Any]]):
+        self.rows = rows
+
+    def __getitem__(self, ij: tuple[int, int]) -> Any:
+        return self.rows[ij[0]][ij[1]]
 
 
 CONSTRAINT_KINDS: dict[str, type[ConstraintSpec]] = {

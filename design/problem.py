@@ -176,6 +176,9 @@ class DesignProblem:
         The carried bodies, payload samples and rotors of the whole-arm view
         (:mod:`design.whole_arm`); needed by ``whole_arm_*`` objectives and a
         ``Decoupling(view='whole_arm')`` constraint.
+    arm_frequency : design.arm_frequency.ArmFrequencyModel, optional
+        The complete arm's mass matrix as a linear map of the drive bodies' inertial
+        parameters and the drives' K1: needed by a ``NaturalFrequencyLimit(modes='all')``.
     """
 
     mechanism: Mechanism
@@ -194,6 +197,7 @@ class DesignProblem:
     name: str = ""
     whole_arm: WholeArmModel | None = None
     members: tuple[MemberLink, ...] = ()
+    arm_frequency: Any = None
 
     def __post_init__(self) -> None:
         mech = self.mechanism
@@ -466,6 +470,7 @@ class DesignProblem:
             rotor_inertias=self.rotor_inertias,
             whole_arm=self.whole_arm,
             members=self.members,
+            arm_frequency=self.arm_frequency,
         )
         ev.design_parameters = dict(params)
         return ev

@@ -5,9 +5,11 @@ with its wrist, tool, payload and rotors (:mod:`design.whole_arm`), per payload 
 of the study's ``whole_arm.payload_range_kg``. ``mechanisms.<name>.stiffness``: the
 designed arm's static tip deflection and first natural frequency
 (:mod:`hsarm_core.stiffness`), the harmonic drives by their three-slope curves
-(``HarmonicDrive.deflection``; tangent stiffness at the static torque), the member
-links compliant (:func:`member_links`; a lumped link has no section and is rigid),
-worst over the workspace at the largest payload; ``tables/stiffness_breakdown.csv``
+(``HarmonicDrive.deflection``: the deflection under the static torque; the frequency at
+the curve's softest slope K1, the model of the optimiser's all-joint constraint,
+:mod:`design.arm_frequency`), the member links compliant (:func:`member_links`; a lumped
+link has no section and is rigid), worst over the workspace and wrist samples at the
+largest payload; ``tables/stiffness_breakdown.csv``
 splits its tip deflection by source (:func:`stiffness_breakdown`). The findings of a
 whole-arm study: what whole-arm decoupling costs (:func:`decoupling_cost`) and the
 six-bar against the five-bar at equal moving mass (:func:`six_vs_five_equal_mass`).
@@ -21,6 +23,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from design.arm_frequency import sample_configurations
 from design.handoff import designed_arm
 from design.link_members import member_springs
 from design.objectives import Evaluation, whole_arm_measures
@@ -56,22 +59,23 @@ MEASURES_METADATA: dict[str, dict[str, dict[str, str]]] = {
                               "equation": "hsarm_core.stiffness.static_deflection"},
         "first_natural_frequency_hz": {"unit": "Hz", "sense": "max",
                                        "label": "first natural frequency",
-                                       "equation": "hsarm_core.stiffness.first_natural_frequency"},
+                                       "equation": "hsarm_core.stiffness.first_natural_frequency, "
+                                                   "every joint, drives at K1"},
         "payload_kg": {"unit": "kg", "label": "payload the stiffness is evaluated with"},
+        "first_mode_energy_share": {"unit": "-", "label": "each joint's share of the first "
+                                    "mode's strain energy (joints 1-6): which drives bind"},
+        "first_mode_q_deg": {"unit": "deg", "label": "the configuration of the first mode (DH)"},
     },
 }  # fmt: skip
 """What the keys of the two blocks are (``metadata.whole_arm``, ``metadata.stiffness``)."""
 
 
 def workspace_q(setup: StudySetup, problem: DesignProblem) -> np.ndarray:
-    """DH joint angles [rad], shape (N, n), of the problem's workspace at the first wrist sample."""
-    ws, mech = problem.workspace, problem.mechanism
-    n = setup.arm.n_joints
-    q = np.zeros((ws.n_points, n))
-    q[:, 0], q[:, 1] = ws.theta1, ws.theta2
-    q[:, 2] = mech.dh_from_elbow(ws.elbow)
-    q[:, 3:6] = np.radians(setup.spec.whole_arm.wrist_deg[0])
-    return q
+    """DH joint angles [rad], shape (K N, n): the problem's workspace at every wrist sample
+    (:func:`design.arm_frequency.sample_configurations`, the constraint's samples)."""
+    return sample_configurations(
+        problem.workspace, problem.mechanism, setup.arm.n_joints, setup.spec.whole_arm.wrist_deg
+    )
 
 
 def whole_arm_block(
@@ -119,9 +123,11 @@ class _StiffnessCase:
         )  # fmt: skip
 
     def frequency(self) -> stf.FirstNaturalFrequency:
+        """Every drive at its softest slope K1 (``drive_torque='zero'``): the model of the
+        optimiser's all-joint constraint (:mod:`design.arm_frequency` says why)."""
         return stf.first_natural_frequency(
             self.arm, self.qs, self.springs, links=self.links, payload=self.payload,
-            payload_com=self.com,
+            payload_com=self.com, drive_torque="zero",
         )  # fmt: skip
 
 
@@ -141,11 +147,25 @@ def stiffness_block(
     """``{"tip_deflection_mm", "first_natural_frequency_hz", "payload_kg"}`` (module docstring)."""
     case = _case(setup, problem, params)
     sag = case.deflections().magnitudes.max()
+    f = case.frequency()
     return {
         "tip_deflection_mm": float(sag) * 1e3,
-        "first_natural_frequency_hz": float(case.frequency().frequency),
+        "first_natural_frequency_hz": float(f.frequency),
         "payload_kg": case.payload,
+        "first_mode_energy_share": _energy_share(case, f),
+        "first_mode_q_deg": [float(v) for v in np.degrees(f.q)],
     }
+
+
+def _energy_share(case: _StiffnessCase, f: stf.FirstNaturalFrequency) -> list[float]:
+    """Each joint's share of the first mode's strain energy ``k_j v_j^2 / v^T K v``: the
+    drives (and the links they carry) whose compliance sets the mode."""
+    k = stf.natural_frequencies(
+        case.arm, f.q, case.springs, links=case.links, payload=case.payload,
+        payload_com=case.com, drive_torque="zero",
+    ).stiffness  # fmt: skip
+    e = np.where(np.isfinite(k), k, 0.0) * f.mode_shape**2
+    return [float(v) for v in e / e.sum()]
 
 
 def stiffness_breakdown(

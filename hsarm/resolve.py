@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 import hsarm_core as hc
+from design.arm_frequency import ArmFrequencyModel, arm_frequency_model
 from design.link_members import SECTION_SIZES, MemberLink
 from design.mechanisms import QUANTITY_UNITS, Mechanism, get_mechanism, load_mechanism
 from design.objectives import (
@@ -313,8 +314,11 @@ def build_problem(
     if c.decoupling_tolerance is not None:
         cons.append(Decoupling(tol=c.decoupling_tolerance, view=c.decoupling_view))
     if c.natural_frequency_min_hz is not None:
-        k = tuple(float(hardware[j].drive.stiffness(0.0)) for j in (1, 2))
-        cons.append(NaturalFrequencyLimit(c.natural_frequency_min_hz, k))
+        if c.natural_frequency_modes == "joints_2_3":
+            k = tuple(float(hardware[j].drive.stiffness(0.0)) for j in (1, 2))
+            cons.append(NaturalFrequencyLimit(c.natural_frequency_min_hz, k, "joints_2_3"))
+        else:
+            cons.append(NaturalFrequencyLimit(c.natural_frequency_min_hz))
     if c.forearm_com_min_m is not None:
         cons.append(ForearmComForward(c.forearm_com_min_m))
     if c.parallelogram_closure and mechanism.closures:
@@ -349,7 +353,7 @@ def build_problem(
         cons.append(CounterweightLimit(lk.id, cw.max_mass_kg, cw.max_distance_m))
     t1, t2, t3 = spec.workspace.grid_rad()
     hw = tuple(hardware[:3])
-    return DesignProblem(
+    problem = DesignProblem(
         mechanism=mechanism,
         variables=tuple(variables),
         fixed=fixed,
@@ -367,6 +371,25 @@ def build_problem(
         whole_arm=whole_arm_of(spec, mechanism, arm) if uses_whole_arm(spec) and arm else None,
         members=tuple(members),
     )
+    if any(isinstance(x, NaturalFrequencyLimit) and x.modes == "all" for x in cons):
+        if arm is None:
+            raise ModelError("natural_frequency: the all-joint constraint needs the study's arm")
+        problem = problem.replace(arm_frequency=arm_frequency_of(spec, problem, arm, hardware))
+    return problem
+
+
+def arm_frequency_of(
+    spec: StudySpec, problem: DesignProblem, arm: hc.Arm, hardware: Sequence[JointHardware]
+) -> ArmFrequencyModel:
+    """The all-joint frequency model of a problem: the summary's stiffness model
+    (``hsarm.arm_measures.stiffness_block``): every drive at K1, the largest payload of
+    ``whole_arm.payload_range_kg``, every wrist sample."""
+    w = spec.whole_arm
+    return arm_frequency_model(
+        arm, problem, stiffness=[float(h.drive.stiffness(0.0)) for h in hardware],
+        payload_kg=float(w.payload_range_kg[1]), payload_com=w.payload_com_in_tool_m,
+        wrist_deg=w.wrist_deg,
+    )  # fmt: skip
 
 
 def _check_cycle(spec: StudySpec, base: hc.Arm, problems: _Problems) -> None:

@@ -296,8 +296,16 @@ class ConstraintsSpec(_Model):
     epsilon: dict[ObjectiveName, float] = Field(default_factory=dict)
     natural_frequency_min_hz: Annotated[float, Field(gt=0)] | None = Field(
         default=None,
-        description="first natural frequency of joints 2-3 at least this [Hz] (drives at "
-        "their softest slope K1, the whole arm's inertia when the study uses the whole-arm view)",
+        description="first natural frequency of the arm at least this [Hz] (drives at "
+        "their softest slope K1 in series with the member links; the modes of "
+        "natural_frequency_modes)",
+    )
+    natural_frequency_modes: Literal["all", "joints_2_3"] = Field(
+        default="all",
+        description="which modes natural_frequency_min_hz bounds: 'all' (every joint "
+        "flexible, the whole arm with the largest payload: the summary's "
+        "first_natural_frequency_hz) or 'joints_2_3' (the joints 2-3 drive alone, base "
+        "and wrist locked)",
     )
     decoupling_view: Literal["source", "whole_arm"] = Field(
         default="source",

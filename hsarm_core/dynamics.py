@@ -55,6 +55,7 @@ __all__ = [
     "dynamics_functions",
     "forward_dynamics",
     "gravity_torques",
+    "inertia_regressor",
     "inverse_dynamics",
     "joint_to_actuator",
     "kinetic_energy",
@@ -242,16 +243,19 @@ def _coefficients(arm: Arm) -> list[list[float]]:
     return [[float(a) for a in node.coefficients] for node in arm.nodes]
 
 
-def _mass_matrix_scalar(arm: Arm, qs: list[Any]) -> list[list[Any]]:
+def _mass_matrix_scalar(
+    arm: Arm, qs: list[Any], inertias: list[SpatialInertia] | None = None
+) -> list[list[Any]]:
     """Composite-rigid-body algorithm on the tree (Featherstone Table 6.2), local frames.
 
     ``I^c_k = I_k + sum_children X^* I^c_child X``; with ``S_k = (e_z, 0)``,
     ``M_rho[k, k] = (I^c_k)_zz`` and ``M_rho[k, j] = S_j . (X^* F)`` for the
     ancestors j, ``F = I^c_k S_k`` carried up the tree; then ``M = A^T M_rho A``.
+    ``inertias``: the frames' spatial inertias ``I_k`` instead of the arm's bodies'.
     """
     n = arm.n_joints
     links = _links(arm, qs)
-    comp = _local_inertias(arm)
+    comp = list(_local_inertias(arm) if inertias is None else inertias)
     nodes = arm.nodes
     for k in range(len(nodes) - 1, -1, -1):
         par = nodes[k].parent
@@ -468,6 +472,71 @@ def mass_matrix(
     if coordinates != "joint":
         raise ModelError(f"coordinates: expected 'joint' or 'actuator', got {coordinates!r}")
     return M
+
+
+INERTIAL_PARAMETERS = ("m", "hx", "hy", "hz", "Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
+"""The order of a frame's 10 inertial parameters in :func:`inertia_regressor`: mass,
+first moment ``h = m c`` and the inertia about the frame origin ``Io`` (frame axes)."""
+
+
+def inertia_regressor(
+    arm: Arm, q: Any, frames: Any, *, coordinates: Coordinates = "joint"
+) -> np.ndarray:
+    """The mass matrix's linear map from inertial parameters added on named frames.
+
+    The composite-rigid-body algorithm is linear in the frames' spatial inertias, so
+    bodies added on frames ``f`` with inertial parameters ``pi_f`` (mass, first moment
+    ``h = m c`` and inertia ``Io`` about the frame origin in its axes, the order of
+    :data:`INERTIAL_PARAMETERS`) change the mass matrix by exactly
+    ``sum_f Y_f(q) pi_f``. Each column of ``Y`` is the CRBA of this module with one unit
+    parameter on one frame and nothing else (the same code as :func:`mass_matrix`, no
+    difference quotient), so ``mass_matrix(arm + bodies) = mass_matrix(arm) + Y pi``
+    to rounding. For an optimiser: ``pi`` as CasADi expressions of the design variables
+    (a link's tube sizes) while q is a numeric sample, the mass matrix is one constant
+    matrix-vector product away (``design.arm_frequency``).
+
+    Parameters
+    ----------
+    arm : Arm
+        Its kinematics (bodies ignored).
+    q : ndarray, shape (n,) or (N, n) [rad]
+        DH joint angles.
+    frames : sequence of str
+        Frame names (``arm.frame_names``).
+    coordinates : {'joint', 'actuator'}
+        As for :func:`mass_matrix` (``P^T M P``); no reflected drive inertia (it does
+        not depend on the bodies).
+
+    Returns
+    -------
+    Y : ndarray, shape (N, n, n, 10 F) (or (n, n, 10 F) for one configuration)
+        Column ``10 f + k``: the mass matrix of unit parameter k on frame ``frames[f]``.
+    """
+    n = arm.n_joints
+    qs, batched, like = joint_columns(q, n)
+    if B.is_casadi(like) or like is None:
+        raise ModelError("inertia_regressor: q must be numeric, shape (n,) or (N, n)")
+    idx = [arm.frame_index(f) for f in frames]
+    N = like.shape[0]
+    out = np.zeros((N, n, n, 10 * len(idx)))
+    nodes = len(arm.nodes)
+    for f, k_frame in enumerate(idx):
+        for k in range(10):
+            e = [0.0] * 10
+            e[k] = 1.0
+            unit = SpatialInertia(e[0], (e[1], e[2], e[3]), _sym(*e[4:]))
+            inertias = [_ZERO_INERTIA] * nodes
+            inertias[k_frame] = unit
+            M = np.asarray(
+                B.assemble(_mass_matrix_scalar(arm, qs, inertias), like), dtype=float
+            ).reshape(N, n, n)
+            out[..., 10 * f + k] = M
+    if coordinates == "actuator":
+        P = arm.actuator_matrix
+        out = np.einsum("ki,nkl...,lj->nij...", P, out, P)
+    elif coordinates != "joint":
+        raise ModelError(f"coordinates: expected 'joint' or 'actuator', got {coordinates!r}")
+    return out if batched else out[0]
 
 
 def inverse_dynamics(

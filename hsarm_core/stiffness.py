@@ -94,6 +94,7 @@ __all__ = [
     "cantilever_tip_force",
     "cantilever_tip_moment",
     "cantilever_uniform_load",
+    "first_frequencies",
     "first_natural_frequency",
     "frequency_margins",
     "link_compliances",
@@ -1091,8 +1092,15 @@ def _vibration_setup(
     return c, M
 
 
-def _first_frequencies(c: np.ndarray, M: np.ndarray) -> np.ndarray:
+def first_frequencies(c: np.ndarray, M: np.ndarray) -> np.ndarray:
     """The first natural frequency [Hz] at each of N configurations, shape (N,).
+
+    Parameters
+    ----------
+    c : ndarray, shape (N, n) [rad/(N m)]
+        Compliance per actuator (drive in series with its links; 0: rigid).
+    M : ndarray, shape (N, n, n) [kg m^2]
+        Mass matrices in the same (actuator) coordinates.
 
     ``K v = w^2 M v`` with ``K = diag(1 / c)`` on the flexible coordinates is, with
     ``D = diag(sqrt(c))``, the standard symmetric problem ``D M D u = mu u``,
@@ -1132,7 +1140,7 @@ def first_natural_frequency(
 
     Every configuration at once: the gravity torques and mass matrices in one batched
     call each, the eigenvalues by :func:`numpy.linalg.eigvalsh` over the batch
-    (:func:`_first_frequencies`); the mode shape of the worst configuration from
+    (:func:`first_frequencies`); the mode shape of the worst configuration from
     :func:`natural_frequencies` there.
 
     Parameters
@@ -1163,7 +1171,7 @@ def first_natural_frequency(
         arm, qs, joint_stiffness, opts["links"], opts["payload"], opts["payload_com"],
         opts["include_drive_inertia"], opts["drive_torque"],
     )  # fmt: skip
-    firsts = _first_frequencies(c, M)
+    firsts = first_frequencies(c, M)
     k = int(np.argmin(firsts))
     worst = natural_frequencies(arm, qs[k], joint_stiffness, **kwargs)
     return FirstNaturalFrequency(

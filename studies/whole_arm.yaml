@@ -177,8 +177,14 @@ hardware:
     - *big
     - *big
     - {motor: electrocraft_s_240, harmonic_drive: hd_csf_14_100, sensor: renco_encoder_1000_lines, amplifier: copley_4122p}
-    - &small {motor: electrocraft_e_372, harmonic_drive: hd_size_8_100, sensor: renco_encoder_1000_lines, amplifier: copley_4122p}
-    - *small
+    # Joint 5 (wrist pitch): the CSF-14-100 of joint 4, not the source's size-8 gear. With the
+    # size 8 (K1 880 N m/rad, an estimate) the wrist-pitch mode under the 1 kg payload is
+    # 22.4 Hz with every other joint rigid, whatever the tubes, so no design reaches 25 Hz
+    # (run it with hd_size_8_100 to see). The CSF-14 (K1 4,700 N m/rad) is the next size in
+    # the catalogue. The wrist bodies' masses stay the thesis arm's (the larger gear's extra
+    # mass is not added: left out). Joint 6 keeps the size 8 (its mode is above 130 Hz).
+    - {motor: electrocraft_e_372, harmonic_drive: hd_csf_14_100, sensor: renco_encoder_1000_lines, amplifier: copley_4122p}
+    - {motor: electrocraft_e_372, harmonic_drive: hd_size_8_100, sensor: renco_encoder_1000_lines, amplifier: copley_4122p}
 
 executor: local
 report: {html: false, pdf: false}

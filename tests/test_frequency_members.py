@@ -1,4 +1,4 @@
-"""The optimiser's natural-frequency bound with member links: the summary's model.
+"""The optimiser's joints 2-3 natural-frequency bound with member links (``modes: joints_2_3``).
 
 ``NaturalFrequencyLimit`` builds the links' springs with ``design.link_members.member_springs``
 (the map ``hsarm.arm_measures.member_links`` uses) and sums them with
@@ -29,6 +29,9 @@ ROOT = Path(__file__).resolve().parent.parent
 def setup(tmp_path_factory):
     text = (ROOT / "studies" / "whole_arm.yaml").read_text().replace("n: 13}", "n: 4}")
     text = re.sub(r"n_payloads: \d+", "n_payloads: 2", text)
+    text = text.replace(
+        "natural_frequency_min_hz: 25.0", "natural_frequency_min_hz: 25.0\n  natural_frequency_modes: joints_2_3"
+    )
     d = tmp_path_factory.mktemp("freq")
     (d / "whole_arm.yaml").write_text(text)
     return prepare_study(d / "whole_arm.yaml")
@@ -47,7 +50,9 @@ def _point(pb, rng):
 
 
 def _constraint(pb):
-    return next(c for c in pb.constraints if isinstance(c, NaturalFrequencyLimit))
+    c = next(c for c in pb.constraints if isinstance(c, NaturalFrequencyLimit))
+    assert c.modes == "joints_2_3" and pb.arm_frequency is None
+    return c
 
 
 @pytest.mark.parametrize("name", ["two_link", "five_bar", "six_bar"])
@@ -82,7 +87,7 @@ def test_constraint_frequency_equals_hsarm_core_eigen_solve(setup, name, rng):
         assert f < rigid
         # the smooth rows agree with the bound's verdict (Sylvester's law of inertia)
         for fmin in (0.9 * f, 1.1 * f):
-            c = NaturalFrequencyLimit(fmin, k)
+            c = NaturalFrequencyLimit(fmin, k, "joints_2_3")
             (e,) = c.entries(pb.evaluation(p))
             worst = max(float(np.max(t)) for t in e.le)
             assert (worst <= 0) == (f >= fmin)

@@ -152,7 +152,11 @@ def test_summary_whole_arm_and_stiffness_contract(small_run):
     M = hc.mass_matrix(arm, q, coordinates="actuator", include_drive_inertia=True)
     ratio = np.abs(M[:, 1, 2]) / np.sqrt(M[:, 1, 1] * M[:, 2, 2])
     assert wa["decoupling_max"][-1] == pytest.approx(ratio.max(), rel=1e-10)
-    assert set(st) == {"tip_deflection_mm", "first_natural_frequency_hz", "payload_kg"}
+    assert set(st) == {
+        "tip_deflection_mm", "first_natural_frequency_hz", "payload_kg",
+        "first_mode_energy_share", "first_mode_q_deg",
+    }  # fmt: skip
+    assert sum(st["first_mode_energy_share"]) == pytest.approx(1.0)
     assert st["tip_deflection_mm"] > 0 and st["first_natural_frequency_hz"] > 1.0
     meta = s["metadata"]
     assert meta["whole_arm"]["decoupling_max"]["unit"] == "-"
