@@ -168,6 +168,4 @@ def test_bad_input_is_one_line(setup):
         arm_frequency=None,
     )
     with pytest.raises(ModelError, match="l2 is a decision variable"):
-        arm_frequency_model(
-            setup.arm, free, stiffness=pb.arm_frequency.stiffness, payload_kg=1.0
-        )
+        arm_frequency_model(setup.arm, free, stiffness=pb.arm_frequency.stiffness, payload_kg=1.0)

@@ -159,7 +159,9 @@ def test_natural_frequency_limit_against_an_eigen_solve(thesis_setup):
     k = (31000.0, 25000.0)
     model = whole_arm_model(s.arm, pb.mechanism, (0.0, 1.0))
     for fmin in (15.0, 25.0):
-        p2 = pb.replace(whole_arm=model, constraints=(NaturalFrequencyLimit(fmin, k, "joints_2_3"),))
+        p2 = pb.replace(
+            whole_arm=model, constraints=(NaturalFrequencyLimit(fmin, k, "joints_2_3"),)
+        )
         p = {n: float(v) for n, v in p2.parameters([v.start for v in p2.variables]).items()}
         c = p2.evaluate(p)["constraints"]["natural_frequency"]
         arm = design_to_arm(s.arm, pb.mechanism, {a: b for a, b in p.items() if a != "m_tip"})
