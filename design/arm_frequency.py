@@ -177,16 +177,29 @@ class ArmFrequencyModel:
                     a[k] = B.add(a[k], v)
         return [v for f in self.frames for v in acc[f]]
 
+    @property
+    def fixed_joints(self) -> tuple[int, ...]:
+        """Actuators whose mass-matrix row no drive body enters (the wrist: only bodies
+        beyond it move with its joints) and that carry no link: their part of the
+        problem does not depend on the design."""
+        n = self.n_joints
+        return tuple(
+            j for j in range(n) if not np.any(self.regressor[:, j, :, :]) and j not in (1, 2)
+        )
+
     def mass_entries(self, pi: Sequence[Any]) -> list[list[Any]]:
-        """``M = M_0 + Y pi`` per entry: an (N,) array or a CasADi column, ``[i][j]``."""
+        """``M = M_0 + Y pi`` per entry, ``[i][j]``: an (N,) array, or a CasADi column
+        where the entry depends on ``pi`` (a numeric array where no drive body enters)."""
         n = self.n_joints
         iu = [(i, j) for i in range(n) for j in range(i, n)]
         if any(B.is_casadi(v) for v in pi):
             N = self.n_points
-            Y = np.concatenate([self.regressor[:, i, j, :] for i, j in iu])
-            M0 = np.concatenate([self.mass0[:, i, j] for i, j in iu])
-            big = ca.DM(M0) + ca.mtimes(ca.DM(Y), ca.vertcat(*pi))
-            cols = {ij: big[k * N : (k + 1) * N] for k, ij in enumerate(iu)}
+            sym = [ij for ij in iu if np.any(self.regressor[:, ij[0], ij[1], :])]
+            cols = {ij: self.mass0[:, ij[0], ij[1]] for ij in iu if ij not in sym}
+            Y = np.concatenate([self.regressor[:, i, j, :] for i, j in sym])
+            M0 = np.concatenate([self.mass0[:, i, j] for i, j in sym])
+            big = ca.DM(M0) + ca.mtimes(ca.sparsify(ca.DM(Y)), ca.vertcat(*pi))
+            cols.update({ij: big[k * N : (k + 1) * N] for k, ij in enumerate(sym)})
         else:
             M = self.mass0 + self.regressor @ np.asarray(pi, dtype=float)
             cols = {ij: M[:, ij[0], ij[1]] for ij in iu}

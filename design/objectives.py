@@ -1089,16 +1089,38 @@ class NaturalFrequencyLimit(ConstraintSpec):
         pi = model.frame_parameters(ev.mechanism, ev.params, members)
         c = model.compliances(self._links(ev), ev.symbolic)
         M = model.mass_entries(pi)
-        D = frequency_margins(_Rows(M), [1.0 / cj for cj in c], self.min_frequency_hz)
-        le = tuple(-d / kj for d, kj in zip(D, model.stiffness, strict=True))
+        # the design-independent joints (the wrist) first: their pivots are numbers, checked
+        # once (Sylvester's law holds in any symmetric order), the rest the Schur complement
+        fixed = model.fixed_joints
+        order = [*fixed, *(j for j in range(model.n_joints) if j not in fixed)]
+        Mp = [[M[i][j] for j in order] for i in order]
+        D = frequency_margins(_Rows(Mp), [1.0 / c[j] for j in order], self.min_frequency_hz)
+        rows = [-d / model.stiffness[j] for d, j in zip(D, order, strict=True)]
+        k = len(fixed)
+        fmin = float(self.min_frequency_hz)
         if ev.symbolic:
             value: Any = math.nan  # reported with NumPy (DesignProblem.evaluate)
         else:
-            cn = np.stack([np.broadcast_to(np.asarray(x, float), (model.n_points,)) for x in c], 1)
-            value = float(np.min(first_frequencies(cn, model.mass_matrices(pi))))
-        label = "first natural frequency of the arm (all joints)"
-        return [ConstraintEntry(self.kind, label, value, float(self.min_frequency_hz), ">=",
-                                "Hz", le=le)]  # fmt: skip
+            value = float(np.min(first_frequencies(_columns(c, model.n_points),
+                                                   model.mass_matrices(pi))))  # fmt: skip
+        out = [ConstraintEntry(self.kind, "first natural frequency of the arm (all joints)",
+                               value, fmin, ">=", "Hz", le=tuple(rows[k:]))]  # fmt: skip
+        if fixed:
+            cf = _columns([c[j] for j in fixed], model.n_points)
+            Mf = model.mass0[:, list(fixed)][:, :, list(fixed)]
+            vf = float(np.min(first_frequencies(cf, Mf)))
+            names = ", ".join(str(j + 1) for j in fixed)
+            out.append(ConstraintEntry(
+                f"{self.kind}.fixed_joints",
+                f"first natural frequency of joints {names} alone (the others locked; no "
+                "design variable moves it)", vf, fmin, ">=", "Hz", le=tuple(rows[:k]),
+            ))  # fmt: skip
+        return out
+
+
+def _columns(c: Sequence[Any], n: int) -> np.ndarray:
+    """Numeric per-actuator values (scalars or (n,) arrays) as an (n, len(c)) array."""
+    return np.stack([np.broadcast_to(np.asarray(x, float), (n,)) for x in c], 1)
 
 
 class _Rows:

@@ -20,6 +20,15 @@ from .units import fmt
 __all__ = ["whole_arm_section"]
 
 
+def _binding(st: Mapping[str, Any]) -> str:
+    """The two joints with the largest share of the first mode's strain energy."""
+    share = st.get("first_mode_energy_share")
+    if not isinstance(share, list) or not share:
+        return ""
+    order = sorted(range(len(share)), key=lambda j: -share[j])[:2]
+    return ", ".join(f"joint {j + 1} ({share[j]:.2f})" for j in order if share[j] >= 0.01)
+
+
 def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
     """Decoupling, invariance and isotropy of the whole arm per payload next to the source's
     view ((2.2.3), (2.2.4), (2.4.3), docs/source.md §2), the stiffness block, and the cost
@@ -42,6 +51,7 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
                 st.get("tip_deflection_mm") if i == 0 else None,
                 st.get("first_natural_frequency_hz") if i == 0 else None,
                 fc if i == 0 else None,
+                _binding(st) if i == 0 else "",
             ])  # fmt: skip
     if not rows:
         sec.note("summary.json has no whole-arm measures (mechanisms.<name>.whole_arm).")
@@ -57,23 +67,31 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
                 ("whole arm: min isotropy", "-"),
                 ("tip deflection", "mm"),
                 ("first natural frequency", "Hz"),
-                ("constraint's frequency (joints 2-3)", "Hz"),
+                ("constraint's frequency", "Hz"),
+                ("first mode's joints (energy share)", None),
             ],
             rows,
             "The optimum of each mechanism in the source's view (the drive links alone, "
             "(2.5.1)-(2.5.3), docs/source.md §3; summary.json mechanisms.<name>.objectives) "
             "and on the whole arm (wrist bodies, tool, payload, reflected rotor inertia; "
             "worst over the workspace and the wrist samples; mechanisms.<name>.whole_arm). "
-            "Stiffness at the largest payload, worst over the workspace "
-            "(mechanisms.<name>.stiffness, hsarm_core.stiffness): harmonic drives by their "
-            "three-slope curves (tangent stiffness at the static torque), links given as members "
-            "as Euler-Bernoulli beams and coupler paths (levers' bending, coupler stretch), "
-            "links given lumped rigid; all six joints. The constraint's frequency is the "
-            "optimiser's model (mechanisms.<name>.constraints.natural_frequency): the same "
-            "drives-in-series-with-links compliances, but joints 2-3 alone (base and wrist "
-            "locked) and the drives at their softest slope K1; the two differ by the base and "
-            "wrist modes and the stiffer tangent slopes at the static torque. A design that "
-            "failed (success false) is shown at the solver's last point.",
+            "Stiffness at the largest payload, worst over the workspace and the wrist samples "
+            "(mechanisms.<name>.stiffness, hsarm_core.stiffness): the tip deflection with the "
+            "harmonic drives by their three-slope curves (the deflection under the static "
+            "torque); the first natural frequency of all six joints with every drive at its "
+            "softest slope K1 (a lower bound of the tangent frequency at any load, and smooth "
+            "in the design); links given as members as Euler-Bernoulli beams and coupler paths "
+            "(levers' bending, coupler stretch) in series with the drives, links given lumped "
+            "rigid. The constraint's frequency is the optimiser's (mechanisms.<name>."
+            "constraints.natural_frequency): with the study's natural_frequency_modes 'all' "
+            "(the default) the same figure, computed from the design variables "
+            "(design.arm_frequency); with 'joints_2_3' the joints 2-3 drive alone (base and "
+            "wrist locked), which misses the base and wrist modes. The joints of the first "
+            "mode: the two largest shares of its strain energy (stiffness.first_mode_energy_share), "
+            "the drives whose compliance sets it. Left out: the reflected rotor inertia (the "
+            "servo-held rotor is beyond the spring), out-of-plane bending and torsion of the "
+            "links, bearing compliance, gravity's geometric stiffness. A design that failed "
+            "(success false) is shown at the solver's last point.",
         )
     )
     _breakdown(doc, sec, out)

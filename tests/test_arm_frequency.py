@@ -100,9 +100,16 @@ def test_constraint_value_is_the_summary_figure(setup, name, rng):
         # the smooth rows agree with the bound's verdict (Sylvester's law of inertia)
         f = c["value"]
         for fmin in (0.95 * f, 1.05 * f):
-            (e,) = NaturalFrequencyLimit(fmin).entries(ev)
-            worst = max(float(np.max(t)) for t in e.le)
+            worst = max(
+                float(np.max(t)) for e in NaturalFrequencyLimit(fmin).entries(ev) for t in e.le
+            )
             assert (worst <= 0) == (f >= fmin)
+        # the wrist's part does not depend on the design: its own entry, its own eigen-solve
+        assert pb.arm_frequency.fixed_joints == (3, 4, 5)
+        wrist = [np.inf] * 3 + k1[3:]
+        fw = stf.first_natural_frequency(arm, pb.arm_frequency.q, wrist, payload=1.0).frequency
+        fixed = pb.evaluate(x)["constraints"]["natural_frequency.fixed_joints"]["value"]
+        assert fixed == pytest.approx(fw, rel=1e-9) and fixed >= f
 
 
 def test_the_largest_payload_is_the_worst(setup):
@@ -126,13 +133,14 @@ def test_constraint_rows_have_exact_derivatives(setup, name):
     pb = setup.problems[name]
     con = _constraint(pb)
     z = ca.MX.sym("x", len(pb.variables))
-    (entry,) = con.entries(pb.evaluation(pb.parameters([z[i] for i in range(z.numel())])))
+    entry, fixed = con.entries(pb.evaluation(pb.parameters([z[i] for i in range(z.numel())])))
+    assert not any(isinstance(t, ca.MX) for t in fixed.le)  # the wrist's pivots are numbers
     rows = ca.vertcat(*entry.le)
-    assert rows.numel() == pb.arm_frequency.n_points * 6
+    assert rows.numel() == pb.arm_frequency.n_points * 3
     w = np.linspace(0.5, 1.5, rows.numel())
     g = ca.Function("g", [z], [ca.dot(ca.DM(w), rows)])
     x0 = np.array([v.start for v in pb.variables])
-    (num,) = con.entries(pb.evaluation(pb.parameters(x0)))
+    num, _ = con.entries(pb.evaluation(pb.parameters(x0)))
     num_rows = np.concatenate([np.ravel(t) for t in num.le])
     assert float(g(x0)) == pytest.approx(float(w @ num_rows), rel=1e-12)
     grad = ca.Function("dg", [z], [ca.gradient(g(z), z)])(x0).full().ravel()
