@@ -1,9 +1,12 @@
 """studies/whole_arm.yaml, shrunk (five-bar only, 5 x 5 workspace, 2 starts, a 3-point
-front): it runs, its designs meet the whole-arm bounds, it reports what whole-arm
-decoupling costs, the tip deflection by source and the front with its reference designs.
+front) with the joints 2-3 frequency bound (``natural_frequency_modes: joints_2_3``): it
+runs, its designs meet the whole-arm bounds, it reports what whole-arm decoupling costs, the
+tip deflection by source and the front with its reference designs.
 
-The bundled study's 25 Hz on joints 2-3 (drives at K1 in series with the tubes) is met with
-its CSG-32-100 drives; with the source's CSF-25-100 it cannot be met within the tube bounds
+The bundled study's bound is on all six joints (the default), and no design within its
+bounds meets it: the base mode, with the catalogue's stiffest drive on joint 1, stays below
+25 Hz whatever the tubes (:func:`test_no_design_reaches_the_all_joint_bound`). Joints 2-3
+alone reach 25 Hz with the CSG-32-100 drives, not with the source's CSF-25-100
 (:func:`test_the_source_drives_cannot_reach_the_frequency_bound`)."""
 
 import json
@@ -26,6 +29,10 @@ def small_whole_arm(tmp_path_factory):
     text = text[:start] + text[end:]
     text = text.replace("n: 13}", "n: 5}").replace("n_starts: 8", "n_starts: 2")
     assert "natural_frequency_min_hz: 25.0" in text
+    text = text.replace(
+        "natural_frequency_min_hz: 25.0",
+        "natural_frequency_min_hz: 25.0\n  natural_frequency_modes: joints_2_3",
+    )
     text = re.sub(r"n_points: \d+", "n_points: 3", text)
     d = tmp_path_factory.mktemp("whole_arm")
     (d / "whole_arm.yaml").write_text(text)
@@ -38,7 +45,7 @@ def test_whole_arm_study_meets_its_bounds_and_reports_the_cost(small_whole_arm):
     five = s["mechanisms"]["five_bar"]
     assert five["success"], five["reason"]
     assert five["objectives"]["whole_arm_decoupling_max"] <= 0.1 + 1e-6
-    assert five["constraints"]["natural_frequency"]["value"] >= 15.0 - 1e-6
+    assert five["constraints"]["natural_frequency"]["value"] >= 25.0 - 1e-6
     # the summary's all-joint figure has the base and wrist modes too: not above the bound's
     assert five["stiffness"]["first_natural_frequency_hz"] <= five["constraints"][
         "natural_frequency"
@@ -95,9 +102,51 @@ def test_the_source_drives_cannot_reach_the_frequency_bound(tmp_path):
     text = (ROOT / "studies" / "whole_arm.yaml").read_text().replace("n: 13}", "n: 5}")
     assert "harmonic_drive: hd_csg_32_100" in text
     text = text.replace("harmonic_drive: hd_csg_32_100", "harmonic_drive: hd_csf_25_100")
+    text = text.replace(
+        "natural_frequency_min_hz: 25.0",
+        "natural_frequency_min_hz: 25.0\n  natural_frequency_modes: joints_2_3",
+    )
     (tmp_path / "whole_arm.yaml").write_text(text)
     pb = prepare_study(tmp_path / "whole_arm.yaml").problems["five_bar"]
     r = solve_ipopt(pb, n_starts=2, seed=1)
     assert not r.success
     assert r.reason.startswith("natural_frequency infeasible"), r.reason
     assert "upper bound active" in r.reason
+
+
+def test_no_design_reaches_the_all_joint_bound():
+    """The bundled study's finding. Locking joints 2-6 can only raise the first frequency,
+    and the base's inertia only grows with any tube size and the counterweight (every
+    mass adds ``m r^2``): the base mode at the lightest design (every size at its lower
+    bound, no counterweight) bounds the all-joint first frequency of every design in the
+    box. With the CSG-32-100 (K1 67,000 N m/rad, the catalogue's stiffest) that is below
+    25 Hz (the solver's last points have the base's mode first, its share of the strain
+    energy ~1: summary.json stiffness.first_mode_energy_share). The wrist
+    (CSF-14-100 on joint 5) is not what binds; with the size-8 gear it would be."""
+    import math
+
+    from design.handoff import designed_arm
+    from hsarm.arm_measures import stiffness_block
+    from hsarm.resolve import prepare_study
+    from hsarm_core import stiffness as stf
+    from hsarm_core.hardware import load_catalog
+
+    setup = prepare_study(ROOT / "studies" / "whole_arm.yaml")
+    cat = load_catalog()
+    stiffest = max(d.stiffness_k1 for d in cat.parts["harmonic_drive"].values())
+    assert setup.hardware[0].drive.stiffness_k1 == stiffest == 67000.0
+    for name, pb in setup.problems.items():
+        lo = {v.name: v.lower for v in pb.variables}
+        p = {k: float(v) for k, v in pb.parameters(lo).items()}
+        arm = designed_arm(setup.arm, pb, p)
+        q = pb.arm_frequency.q
+        k1 = [h.drive.stiffness_k1 for h in setup.hardware]
+        base = stf.first_natural_frequency(arm, q, [k1[0]] + [math.inf] * 5, payload=1.0)
+        assert 24.0 < base.frequency < 25.0, name
+        st = stiffness_block(setup, pb, p)
+        assert st["first_natural_frequency_hz"] <= base.frequency
+        ev = pb.evaluate(lo)["constraints"]
+        assert ev["natural_frequency.fixed_joints"]["value"] > 25.0
+    size8 = cat.harmonic_drive("hd_size_8_100").stiffness_k1
+    wrist = [math.inf] * 4 + [size8, math.inf]
+    assert stf.first_natural_frequency(arm, q, wrist, payload=1.0).frequency < 25.0
