@@ -19,8 +19,10 @@ tool, 3 payloads 0-1 kg, rotors; whole-arm motor-side inertia and moving mass, w
 decoupling <= 0.25) against today's lumped optimisation of the same problem (the drive
 links alone, exact decoupling); both cold (NLP built, SOCP seed included). Then the
 optimisations of ``studies/whole_arm.yaml`` itself, each mechanism (tube members with
-mounted parts, a counterweight, whole-arm decoupling <= 0.1, first natural frequency >=
-25 Hz; 169 points, 3 payloads, 8 starts, cold) against the thesis study's lumped
+mounted parts, a counterweight, whole-arm decoupling <= 0.1, first natural frequency of all
+joints >= 25 Hz, which no design meets; 169 points, 3 payloads, 8 starts, cold), the same
+problem with the all-joint bound at 24 Hz (met: a speed workload) and with the joints 2-3
+bound at 25 Hz (the constraint before), each against the thesis study's lumped
 optimisation of the same mechanism. Target: a whole-arm optimisation under 2 s.
 """
 
@@ -46,6 +48,7 @@ from design.objectives import (  # noqa: E402
     Decoupling,
     ForearmComForward,
     LengthClosure,
+    NaturalFrequencyLimit,
     Reach,
     Workspace,
 )
@@ -202,27 +205,45 @@ def whole_arm_case() -> None:
           f"(target: whole-arm < 2 s: {'met' if times['whole-arm'] < 2.0 else 'NOT met'})")  # fmt: skip
     print()
     study = prepare_study(_HERE.parent / "studies" / "whole_arm.yaml")
-    print("studies/whole_arm.yaml (members, counterweight, frequency bound) against the thesis "
-          "study's lumped problem of the same mechanism, 8 starts, cold, median of 3:")  # fmt: skip
+    opts = {"ipopt.max_iter": study.spec.solver.max_iter}
+    print("studies/whole_arm.yaml (members, counterweight, all-joint frequency bound) against the "
+          "thesis study's lumped problem of the same mechanism, 8 starts, cold, the study's "
+          f"max_iter {study.spec.solver.max_iter}, median of 3. 'study': the study's problem (no "
+          "design meets its 25 Hz: every start fails, the time of a failure); 'all 24 Hz': the "
+          "same problem with the all-joint bound at 24 Hz, which every mechanism meets (a speed "
+          "workload, not a design result); 'j23 25 Hz': the joints 2-3 bound at 25 Hz "
+          "(natural_frequency_modes: joints_2_3, the constraint before the all-joint one):")  # fmt: skip
     for name, pb in study.problems.items():
+        keep = tuple(c for c in pb.constraints if not isinstance(c, NaturalFrequencyLimit))
+        k23 = tuple(float(study.hardware[j].drive.stiffness(0.0)) for j in (1, 2))
+        variants = {
+            "study": pb,
+            "all 24 Hz": pb.replace(constraints=(*keep, NaturalFrequencyLimit(24.0))),
+            "j23 25 Hz": pb.replace(
+                constraints=(*keep, NaturalFrequencyLimit(25.0, k23, "joints_2_3")),
+                arm_frequency=None,
+            ),
+        }
         t = {}
-        for label, problem in (("lumped", setup.problems[name]), ("whole-arm", pb)):
+        for label, problem in (("lumped", setup.problems[name]), *variants.items()):
             runs, cpus = [], []
             for _ in range(3):
                 ip._NLP_CACHE.clear()
                 t0, c0 = time.perf_counter(), time.process_time()
-                r = solve_ipopt(problem, n_starts=8, seed=study.spec.seed)
+                r = solve_ipopt(problem, n_starts=8, seed=study.spec.seed, options=opts)
                 runs.append(time.perf_counter() - t0)
                 cpus.append(time.process_time() - c0)
             t[label] = (statistics.median(runs), statistics.median(cpus), r.success)
-        (tw, cw, okw), (tl, cl, okl) = t["whole-arm"], t["lumped"]
-        n_pay = len(pb.whole_arm.payloads_kg) if pb.whole_arm else 1
-        print(f"{name:>9}: whole-arm {tw * 1e3:5.0f} ms wall, {cw * 1e3:5.0f} ms CPU "
-              f"({pb.workspace.n_points} points x {n_pay} payloads, {len(pb.variables)} "
-              f"variables, success {okw}); lumped {tl * 1e3:4.0f} ms wall, {cl * 1e3:4.0f} ms CPU "
-              f"(success {okl}); ratio {tw / tl:5.1f} wall, {cw / cl:5.1f} CPU; target < 2 s: "
-              f"{'met' if tw < 2.0 else 'NOT met'} (wall), {'met' if cw < 2.0 else 'NOT met'} "
-              "(CPU: the wall time of an idle core)")  # fmt: skip
+        tl, cl, okl = t["lumped"]
+        print(f"{name:>9} ({pb.workspace.n_points} points x {len(pb.whole_arm.payloads_kg)} payloads, "
+              f"{len(pb.variables)} variables): lumped {tl * 1e3:4.0f} ms wall, {cl * 1e3:4.0f} ms CPU "
+              f"(success {okl})")  # fmt: skip
+        for label in variants:
+            tw, cw, okw = t[label]
+            print(f"{'':>11}{label:>10}: {tw * 1e3:6.0f} ms wall, {cw * 1e3:6.0f} ms CPU, success "
+                  f"{okw!s:>5}; ratio to lumped {tw / tl:6.1f} wall, {cw / cl:6.1f} CPU; < 2 s: "
+                  f"{'met' if tw < 2.0 else 'NOT met'} (wall), {'met' if cw < 2.0 else 'NOT met'} "
+                  "(CPU)")  # fmt: skip
 
 
 def main() -> None:
