@@ -34,10 +34,14 @@ of M and K, smooth wherever the leading blocks are positive definite, with exact
 first and second derivatives; the lowest eigenvalue is not differentiable where two
 modes cross, which happens here: the base (joint 1 with the wrist roll) and the in-plane
 (joints 2, 3 and 5) modes are nearly uncoupled and trade places as the design changes,
-so a bound on the eigenvalue would give IPOPT a kinked constraint. One row per pivot and
-sample point is all (N n rows); the mass matrix is one constant matrix-vector product
-``Y pi`` (a dense ``21 N x 10 F`` matrix) and the factorisation 6 x 6 elementwise
-over the N-columns, so the graph stays small.
+so a bound on the eigenvalue would give IPOPT a kinked constraint. The factorisation
+eliminates the wrist joints first (Sylvester's law holds in any symmetric order): no drive
+body enters their rows of M (only the bodies beyond the wrist move with its joints) and
+they carry no link, so their pivots are numbers, checked once
+(``natural_frequency.fixed_joints``: when they fail no design can pass, and the solver
+says so at once), and the design's rows are the pivots of the 3 x 3 Schur complement of
+joints 1-3: 3 N rows. The mass matrix is one constant sparse matrix-vector product
+``Y pi`` and the factorisation elementwise over the N-columns, so the graph stays small.
 
 Why the softest slope K1 (``drive_torque='zero'``) and the largest payload: the
 tangent slope at the static torque is piecewise constant in the torque (K1, K2, K3), so
