@@ -95,6 +95,7 @@ __all__ = [
     "drive_at_ratio",
     "evaluate_candidate",
     "evaluate_chunk",
+    "joint_checks",
     "joint_options",
     "select_parts",
     "sold_ratios",
@@ -108,6 +109,10 @@ TRACE_DENSITY = 20
 #: Relative change of the cycle time at which the voltage linearisation stops.
 LINEARISATION_RTOL = 1e-4
 MAX_ROUNDS = 8
+#: The sequential sizing's objective in a few words (design.sizing.SIZING_OBJECTIVE in full).
+SIZING_OBJECTIVE_SHORT = (
+    "least motor + drive mass, ties by the motor-side inertia, then the smaller amplifier"
+)
 #: Relative slack under which a row counts as active for the multipliers.
 ACTIVE_TOL = 1e-6
 
@@ -249,6 +254,7 @@ class DrivetrainDesign:
     limiting: tuple[str, ...]
     joints: tuple[int, ...] = ()
     method: str = "grid"
+    speeds: tuple[Mapping[str, Any], ...] = ()
 
     @property
     def passed(self) -> bool:
@@ -276,6 +282,7 @@ class DrivetrainDesign:
             "parameters": {k: float(v) for k, v in self.parameters.items()},
             "checks": [_json_check(c) for c in self.checks],
             "timing": self.method,
+            "speeds": [dict(v) for v in self.speeds],
         }
 
 
@@ -317,13 +324,32 @@ class CodesignResult:
     binding: tuple[Mapping[str, Any], ...] = ()
     exact: bool = True
     gap: float = 0.0
+    sizing: Any = None
+    references: Mapping[str, DrivetrainDesign] = field(default_factory=dict)
+    baselines: Mapping[str, str] = field(default_factory=dict)
 
     def to_summary(self) -> dict[str, Any]:
         """summary.json's ``codesign`` block (issue 13's contract, plus extra keys)."""
+        seq = self.sequential.summary()
+        seq["how"] = self.baselines.get("sequential", "")
+        if self.sizing is not None:
+            seq["sizing"] = self.sizing.to_summary()
+        refs = {}
+        for key, d in self.references.items():
+            r = d.summary()
+            r["how"] = self.baselines.get(key, "")
+            t = d.sustained_cycle_time_s
+            r["gain"] = (
+                float(self.codesign.sustained_cycle_time_s / t)
+                if math.isfinite(t) and math.isfinite(self.codesign.sustained_cycle_time_s)
+                else None
+            )
+            refs[key] = r
         return {
             "cycle": dict(self.cycle),
-            "sequential": self.sequential.summary(),
-            "codesign": self.codesign.summary(),
+            "sequential": seq,
+            "references": refs,
+            "codesign": {**self.codesign.summary(), "how": self.baselines.get("codesign", "")},
             "gain": float(self.gain) if math.isfinite(self.gain) else None,
             "method": self.method,
             "n_candidates": int(self.n_candidates),
@@ -996,82 +1022,100 @@ def _checks(
     """Every check of validate's verdict table, on the planned cycle (move + sustained
     dwell at the pick point): motor peak/RMS torque and speed, drive peak/momentary/
     average torque and input speeds, the D/A command span, the amplifier's peak current,
-    voltage, continuous current and kind, the winding temperature."""
+    voltage, continuous current and kind, the winding temperature (:func:`joint_checks`
+    per joint)."""
     n_d = round(dwell / dt) if math.isfinite(dwell) else 0
     out = []
     for j, h in enumerate(hw):
-        k = j + 1
-        m, d, a = h.motor, h.drive, h.amplifier
-        tm = np.concatenate([tr.tau_m[:, j], np.full(n_d, tr.hold[j])])
-        td = np.abs(np.concatenate([tr.drive[:, j], np.full(n_d, ctx.hold_pick[j])]))
-        w = np.abs(np.concatenate([tr.w[:, j], np.zeros(n_d)]))
-        cur = np.concatenate([tr.current[:, j], np.full(n_d, float(m.current(tr.hold[j])))])
-        peak_d = float(np.max(td))
-        t_av = (
-            (np.sum(w * td**3) / np.sum(w)) ** (1 / 3)
-            if np.sum(w) > 0
-            else float(np.mean(td**3)) ** (1 / 3)
-        )
-        allowed = _allowed_rise(m, ctx.cycle.ambient_c)
-        rise = (
-            m.periodic_temperature_rise(m.copper_loss(tm), dt) if math.isfinite(dwell) else math.inf
-        )
-        out += [
-            _chk("motor_peak_torque", k, np.max(np.abs(tr.tau_m[:, j])), m.peak_torque, "N m", tol),
-            _chk(
-                "motor_rms_torque",
-                k,
-                math.sqrt(float(np.mean(tm**2))) if math.isfinite(dwell) else math.inf,
-                m.continuous_torque,
-                "N m",
-                tol,
-            ),
-            _chk("motor_max_speed", k, np.max(w) * _RPM, m.max_speed * _RPM, "rpm", tol),
-            _chk("drive_repeated_peak_torque", k, peak_d, d.repeated_peak_torque, "N m", tol),
-            _chk("drive_momentary_peak_torque", k, peak_d, d.momentary_peak_torque, "N m", tol),
-            _chk("drive_average_torque", k, t_av, d.average_torque_limit, "N m", tol),
-            _chk(
-                "drive_max_input_speed", k, np.max(w) * _RPM, d.max_input_speed * _RPM, "rpm", tol
-            ),
-            _chk(
-                "drive_average_input_speed",
-                k,
-                np.mean(w) * _RPM,
-                d.average_input_speed_limit * _RPM,
-                "rpm",
-                tol,
-            ),
-            _chk(
-                "dac_command_torque",
-                k,
-                np.max(np.abs(tr.tau_m[:, j])),
-                h.output_torque_limit / h.ratio,
-                "N m",
-                tol,
-            ),
-            _chk("amplifier_peak_current", k, np.max(np.abs(cur)), a.peak_current, "A", tol),
-            _chk(
-                "amplifier_voltage",
-                k,
-                np.max(np.abs(tr.voltage[:, j])),
-                a.max_output_voltage,
-                "V",
-                tol,
-            ),
-            _chk(
-                "amplifier_continuous_current",
-                k,
-                math.sqrt(float(np.mean(cur**2))),
-                a.continuous_current,
-                "A",
-                tol,
-            ),
-            _chk(
-                "amplifier_suits_motor", k, 0.0 if h.amplifier_suits_motor else 1.0, 0.0, "-", tol
-            ),
-            _chk("winding_temperature_rise", k, rise, allowed, "K", tol),
-        ]
+        out += joint_checks(
+            j + 1, h, tr.tau_m[:, j], tr.drive[:, j], tr.w[:, j], tr.current[:, j],
+            tr.voltage[:, j], float(tr.hold[j]), float(ctx.hold_pick[j]), n_d, dt,
+            ctx.cycle.ambient_c, thermal=math.isfinite(dwell), tol=tol,
+        )  # fmt: skip
     return out
+
+
+def joint_checks(
+    k: int,
+    h: JointHardware,
+    tau_m: np.ndarray,
+    drive_torque: np.ndarray,
+    w: np.ndarray,
+    current: np.ndarray,
+    voltage: np.ndarray,
+    hold_motor: float,
+    hold_drive: float,
+    n_dwell: int,
+    dt: float,
+    ambient_c: float,
+    *,
+    thermal: bool = True,
+    tol: float = 0.0,
+) -> list[dict[str, Any]]:
+    """The checks of one joint (1-based ``k``) on a planned trace sampled every ``dt``
+    (motor torque, drive output torque, motor speed, current, voltage), followed by
+    ``n_dwell`` samples holding ``hold_motor`` (motor side) / ``hold_drive`` (output
+    side) at rest; ``thermal=False``: no dwell sustains it (RMS and rise infinite). The
+    one definition :func:`evaluate_candidate`, :func:`verify_design` and the sequential
+    sizing (:mod:`design.sizing`) share."""
+    m, d, a = h.motor, h.drive, h.amplifier
+    n_d = int(n_dwell)
+    tm = np.concatenate([tau_m, np.full(n_d, hold_motor)])
+    td = np.abs(np.concatenate([drive_torque, np.full(n_d, hold_drive)]))
+    w = np.abs(np.concatenate([w, np.zeros(n_d)]))
+    cur = np.concatenate([current, np.full(n_d, float(m.current(hold_motor)))])
+    peak_d = float(np.max(td))
+    t_av = (
+        (np.sum(w * td**3) / np.sum(w)) ** (1 / 3)
+        if np.sum(w) > 0
+        else float(np.mean(td**3)) ** (1 / 3)
+    )
+    allowed = _allowed_rise(m, ambient_c)
+    rise = m.periodic_temperature_rise(m.copper_loss(tm), dt) if thermal else math.inf
+    return [
+        _chk("motor_peak_torque", k, np.max(np.abs(tau_m)), m.peak_torque, "N m", tol),
+        _chk(
+            "motor_rms_torque",
+            k,
+            math.sqrt(float(np.mean(tm**2))) if thermal else math.inf,
+            m.continuous_torque,
+            "N m",
+            tol,
+        ),
+        _chk("motor_max_speed", k, np.max(w) * _RPM, m.max_speed * _RPM, "rpm", tol),
+        _chk("drive_repeated_peak_torque", k, peak_d, d.repeated_peak_torque, "N m", tol),
+        _chk("drive_momentary_peak_torque", k, peak_d, d.momentary_peak_torque, "N m", tol),
+        _chk("drive_average_torque", k, t_av, d.average_torque_limit, "N m", tol),
+        _chk("drive_max_input_speed", k, np.max(w) * _RPM, d.max_input_speed * _RPM, "rpm", tol),
+        _chk(
+            "drive_average_input_speed",
+            k,
+            np.mean(w) * _RPM,
+            d.average_input_speed_limit * _RPM,
+            "rpm",
+            tol,
+        ),
+        _chk(
+            "dac_command_torque",
+            k,
+            np.max(np.abs(tau_m)),
+            h.output_torque_limit / h.ratio,
+            "N m",
+            tol,
+        ),
+        _chk("amplifier_peak_current", k, np.max(np.abs(cur)), a.peak_current, "A", tol),
+        _chk("amplifier_voltage", k, np.max(np.abs(voltage)), a.max_output_voltage, "V", tol),
+        _chk(
+            "amplifier_continuous_current",
+            k,
+            math.sqrt(float(np.mean(cur**2))),
+            a.continuous_current,
+            "A",
+            tol,
+        ),
+        _chk("amplifier_suits_motor", k, 0.0 if h.amplifier_suits_motor else 1.0, 0.0, "-", tol),
+        _chk("winding_temperature_rise", k, rise, allowed, "K", tol),
+    ]
 
 
 def _moving_mass(ctx: CandidateContext, options: Sequence[JointOption]) -> float:
@@ -1803,7 +1847,64 @@ def verify_design(
         limiting=tuple(failed or limiting or [s[4] for s in timing.active_spans()][:1]),
         joints=tuple(ctx.settings.joints),
         method="standard_cycle",
+        speeds=_speed_report(timing, hw, ctx.settings.joints),
     )
+
+
+def _speed_report(
+    timing: Any, hw: Sequence[JointHardware], joints: Sequence[int]
+) -> tuple[dict[str, Any], ...]:
+    """Per chosen joint: the cycle's peak actuator speed (what the motor turns, over the
+    ratio) and DH joint speed [deg/s], the time-optimal program's active limit on the
+    segment where the actuator speed peaks (``timing.legs[].active``, e.g.
+    ``"drive_input_speed j1"``, ``"voltage j2"``, ``"motor_current j1"``), and the
+    joint's speed caps at the output: the motor's maximum speed, the drive's maximum
+    input speed, each over the ratio, and the no-load speed at the amplifier's output
+    voltage (back EMF ``motor.voltage(0, w)`` = ``V_max``)."""
+    from hsarm_core.dynamics import joint_to_actuator
+
+    arm = timing.arm
+    zero = joint_to_actuator(arm, np.zeros(arm.n_joints))
+    best: dict[int, list[Any]] = {j: [0.0, 0.0, ""] for j in joints}
+    for leg in timing.legs:
+        t = np.arange(0.0, leg.duration, TRACE_PERIOD)
+        if t.size == 0:
+            continue
+        _, qd, _ = leg.evaluate(t)
+        phid = joint_to_actuator(arm, qd) - zero
+        seg = np.clip(np.searchsorted(leg.times, t, side="right") - 1, 0, len(leg.active) - 1)
+        for j in joints:
+            i = int(np.argmax(np.abs(phid[:, j])))
+            v = float(abs(phid[i, j]))
+            if v > best[j][0]:
+                best[j][0] = v
+                best[j][2] = str(leg.active[int(seg[i])])
+            best[j][1] = max(best[j][1], float(np.max(np.abs(qd[:, j]))))
+    out = []
+    deg = 180.0 / math.pi
+    for j in joints:
+        h = hw[j]
+        ke = float(h.motor.voltage(0.0, 1.0))
+        caps = {
+            "motor_max_speed": h.motor.max_speed / h.ratio * deg,
+            "drive_max_input_speed": h.drive.max_input_speed / h.ratio * deg,
+            "back_emf_at_amplifier_voltage": (
+                h.amplifier.max_output_voltage / ke / h.ratio * deg if ke > 0 else math.inf
+            ),
+        }
+        low = min(caps, key=caps.get)
+        out.append(
+            {
+                "joint": j + 1,
+                "peak_actuator_deg_s": best[j][0] * deg,
+                "peak_dh_deg_s": best[j][1] * deg,
+                "active_limit_at_peak": best[j][2],
+                "speed_caps_deg_s": {k: float(v) for k, v in caps.items()},
+                "lowest_cap": low,
+                "lowest_cap_deg_s": float(caps[low]),
+            }
+        )
+    return tuple(out)
 
 
 # --------------------------------------------------------------------------- co-design
@@ -1925,6 +2026,7 @@ def codesign(
     base_hardware: Sequence[JointHardware],
     map: Callable[..., Iterable[Any]] = map,
     parameters: Mapping[str, float] | None = None,
+    requirement: Any = None,
 ) -> CodesignResult:
     """Sequential against co-designed drive train and mechanism for the standard cycle.
 
@@ -1944,6 +2046,10 @@ def codesign(
     parameters : mapping, optional
         The design problem's solved optimum (the sequential mechanism); solved here by
         :func:`design.solvers.solve_ipopt` if not given.
+    requirement : design.sizing.SizingRequirement, optional
+        The design requirement the sequential parts are sized for (default: the source's
+        moves, :func:`hsarm_core.validate.thesis_moves` of the sequential mechanism at its
+        Table 6.1 limits, with the co-design's payload).
 
     Returns
     -------
@@ -1952,8 +2058,12 @@ def codesign(
 
     Notes
     -----
-    Sequential: that mechanism, parts by the exact selection restricted to
-    ``settings.sequential_ratios`` (the source's 1:100), the time-optimal cycle.
+    Sequential (the practice: parts before the trajectory): that mechanism, the parts
+    sized for ``requirement`` at ``settings.sequential_ratios`` (the source's 1:100) by
+    :func:`design.sizing.size_parts` (the lightest that pass every check on its moves),
+    then the standard cycle timed time-optimally with them. Reference
+    ``parts_for_cycle_at_1_100`` (the earlier baseline): that mechanism, the parts chosen
+    *for the cycle* by the exact selection restricted to the sequential ratios, the cycle.
     Co-design: the exact selection over every allowed ratio at that mechanism; from its
     best ``n_outer`` part sets, the mechanism variables and continuous ratios by
     :func:`_continuous` (moving mass capped at the sequential's); at the best mechanism
@@ -2015,10 +2125,27 @@ def codesign(
         stats.append(new_stats)
         if new_grid.passed:
             contenders.append((_objective(settings, new_grid), ctx_new, new_grid.options))
-    sequential = verify_design(ctx_seq, seq_grid.options)
+    from .sizing import SizingRequirement, size_parts
+
+    if requirement is None:
+        from hsarm_core.validate import thesis_moves
+
+        requirement = SizingRequirement(
+            thesis_moves(ctx_seq.arm),
+            payload_kg=settings.payload_kg,
+            ambient_c=spec.ambient_c,
+            description="the source's moves (hsarm_core.validate.thesis_moves) at the "
+            "arm's Table 6.1 speed and acceleration limits",
+        )
+    sizing = size_parts(
+        ctx_seq.arm, catalog, settings, base_hardware, requirement, options=[seq_opts] * J
+    )
+    sequential = verify_design(ctx_seq, sizing.options)
+    reference = verify_design(ctx_seq, seq_grid.options)
+    ref_key = "parts_for_cycle_at_1_" + "_".join(f"{r:g}" for r in settings.sequential_ratios)
     if contenders:
         contenders.sort(key=lambda c: c[0])
-        verified = [verify_design(c[1], c[2]) for c in contenders[:2]] + [sequential]
+        verified = [verify_design(c[1], c[2]) for c in contenders[:2]] + [sequential, reference]
         ok = [d for d in verified if d.passed] or verified
         co = min(ok, key=lambda d: (_objective(settings, d), d.sustained_cycle_time_s))
     else:
@@ -2028,9 +2155,32 @@ def codesign(
         if math.isfinite(sequential.sustained_cycle_time_s)
         else math.nan
     )
+    ratios_txt = ", ".join(f"1:{r:g}" for r in settings.sequential_ratios)
+    baselines = {
+        "sequential": (
+            "the practice, parts before the trajectory: the mechanism of the design "
+            "problem's optimum (the study's objectives); per joint the lightest motor + "
+            f"harmonic drive at {ratios_txt} with an amplifier ({SIZING_OBJECTIVE_SHORT}) "
+            "that passes every check on the design requirement's moves "
+            f"({', '.join(sizing.moves)}; {requirement.description}; "
+            f"{requirement.payload_kg:g} kg), sized before and without the cycle; then the "
+            "standard cycle timed time-optimally with those parts"
+        ),
+        ref_key: (
+            "the same mechanism; the parts chosen for the standard cycle itself (the "
+            f"exact selection for the {settings.objective.replace('_', ' ')}) at "
+            f"{ratios_txt} only; the cycle timed with them. Against it the co-design "
+            "gains only from the ratios and the mechanism"
+        ),
+        "codesign": (
+            "the parts, the sold ratios and the mechanism variables chosen together for "
+            "the cycle (the exact selection over every allowed ratio, SLSQP over the "
+            "mechanism and relaxed ratios from its best part sets, the selection again); "
+            f"the best of these and of the two baselines by the {settings.objective.replace('_', ' ')}"
+        ),
+    }
     method = (
-        f"{all_stats.method}. Sequential: the design problem's optimum, parts by that "
-        f"selection at ratios {list(settings.sequential_ratios)}. Co-design: the selection "
+        f"{all_stats.method}. Sequential: {baselines['sequential']}. Co-design: the selection "
         f"over ratios {list(settings.ratios)}; from its best {settings.n_outer} part sets "
         "SLSQP over the mechanism variables and the relaxed ratios (ratings interpolated "
         "linearly between sold ratios) on the cycle time, gradient by the envelope theorem "
@@ -2051,4 +2201,7 @@ def codesign(
         binding=tuple(binding),
         exact=all(s.exact for s in stats),
         gap=max(s.gap for s in stats),
+        sizing=sizing,
+        references={ref_key: reference},
+        baselines=baselines,
     )

@@ -322,6 +322,7 @@ def run_codesign(
     map_fn: Callable[..., Any],
     engine: Any = None,
     parameters: Mapping[str, float] | None = None,
+    requirement: Any = None,
 ) -> tuple[Any, list[Any]]:
     """Run the engine (:func:`design.codesign.codesign`) for the study's section.
 
@@ -329,7 +330,9 @@ def run_codesign(
     returned (for the report's figure). ``engine``: a module with ``codesign`` and
     ``CodesignSettings`` (default :mod:`design.codesign`). ``parameters``: the design
     phase's optimum of the mechanism, the sequential design's (the engine solves the
-    problem itself when it is not given).
+    problem itself when it is not given). ``requirement``: what the sequential parts are
+    sized for (:class:`design.sizing.SizingRequirement`; the engine's default, the
+    source's moves, when not given).
     """
     import inspect
 
@@ -340,8 +343,11 @@ def run_codesign(
     settings = engine_settings(cd, spec, candidates, engine.CodesignSettings)
     capture = CapturingMap(map_fn)
     extra = {}
-    if parameters is not None and "parameters" in inspect.signature(engine.codesign).parameters:
+    accepted = inspect.signature(engine.codesign).parameters
+    if parameters is not None and "parameters" in accepted:
         extra["parameters"] = dict(parameters)
+    if requirement is not None and "requirement" in accepted:
+        extra["requirement"] = requirement
     result = engine.codesign(
         problem,
         arm,
@@ -491,22 +497,49 @@ def _num(v: Any) -> float | None:
     return None if v is None or not math.isfinite(float(v)) else float(v)
 
 
-def speed_comparison(parts: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
+def speed_comparison(
+    parts: Sequence[Mapping[str, Any]], speeds: Sequence[Mapping[str, Any]] | None = None
+) -> list[dict[str, Any]]:
     """The cycle's peak speed of each co-designed joint of joints 1-3 against the
-    400 deg/s target and the commercial arms' (:data:`COMMERCIAL_SPEEDS_DEG_S`)."""
+    400 deg/s target and the commercial arms' (:data:`COMMERCIAL_SPEEDS_DEG_S`).
+
+    ``peak_deg_s`` is the actuator's speed (what motor and drive turn, the crank's for the
+    five-bar's joint 3), the one compared with the target; with the engine's ``speeds``
+    (:func:`design.codesign.verify_design`) also the DH joint speed, the time-optimal
+    program's active limit where the speed peaks and the joint's speed caps (motor,
+    drive input, back EMF at the amplifier's voltage, each at the output), the lowest
+    named: a joint below the target is held back by that active limit, or, if the active
+    limit is not one of its own speed/voltage limits, by the cycle's geometry and the
+    other limits."""
+    by = {int(v["joint"]): v for v in speeds or ()}
     rows = []
     for p in parts:
         j, v = int(p["joint"]), p.get("peak_joint_speed_deg_s")
         if j > 3 or v is None:
             continue
-        rows.append(
-            {
-                "joint": j,
-                "peak_deg_s": float(v),
-                "target_deg_s": SPEED_TARGET_DEG_S,
-                "reaches_target": bool(v >= SPEED_TARGET_DEG_S),
-            }
-        )
+        row: dict[str, Any] = {
+            "joint": j,
+            "peak_deg_s": float(v),
+            "target_deg_s": SPEED_TARGET_DEG_S,
+            "reaches_target": bool(v >= SPEED_TARGET_DEG_S),
+        }
+        extra = by.get(j)
+        if extra is not None:
+            row.update(
+                {
+                    "peak_dh_deg_s": _num(extra.get("peak_dh_deg_s")),
+                    "active_limit_at_peak": extra.get("active_limit_at_peak"),
+                    "speed_caps_deg_s": {
+                        k: _num(c) for k, c in dict(extra.get("speed_caps_deg_s") or {}).items()
+                    },
+                    "lowest_cap": extra.get("lowest_cap"),
+                    "lowest_cap_deg_s": _num(extra.get("lowest_cap_deg_s")),
+                    "cap_below_target": bool(
+                        (_num(extra.get("lowest_cap_deg_s")) or math.inf) < SPEED_TARGET_DEG_S
+                    ),
+                }
+            )
+        rows.append(row)
     return rows
 
 
@@ -526,6 +559,10 @@ def codesign_summary(
         mine = _design_block(getattr(result, key), joints)
         given = dict(block.get(key) or {})
         block[key] = {**mine, **given}
+    refs = dict(block.get("references") or {})
+    for key, design in dict(getattr(result, "references", {}) or {}).items():
+        refs[key] = {**_design_block(design, joints), **dict(refs.get(key) or {})}
+    block["references"] = refs
     block.setdefault("cycle", dict(result.cycle))
     block.setdefault("gain", _num(result.gain))
     block.update(
@@ -543,7 +580,14 @@ def codesign_summary(
             "candidates": [c.as_dict() for c in candidates],
             "n_designs_plotted": len(designs),
             "joint_speeds": {
-                k: speed_comparison(block[k]["drive_trains"]) for k in ("sequential", "codesign")
+                **{
+                    k: speed_comparison(block[k]["drive_trains"], block[k].get("speeds"))
+                    for k in ("sequential", "codesign")
+                },
+                **{
+                    k: speed_comparison(v["drive_trains"], v.get("speeds"))
+                    for k, v in refs.items()
+                },
             },
             "speed_target_deg_s": SPEED_TARGET_DEG_S,
             "commercial_speeds_deg_s": {k: list(v) for k, v in COMMERCIAL_SPEEDS_DEG_S.items()},

@@ -390,13 +390,13 @@ def _codesign_candidates(
     cd = spec.codesign
     if cd is None or not cd.enabled:
         return ()
-    from .codesign import resolve_candidates
+    from .codesign import resolve_candidates, study_catalog
 
     if cd.mechanism is not None and not spec.mechanisms[cd.mechanism].enabled:
         problems.add(("codesign", "mechanism"), f"mechanism {cd.mechanism!r} is disabled")
     if len(hardware) != len(spec.hardware.joints):
         return ()  # a joint's parts are already reported
-    return resolve_candidates(spec, load_catalog(), problems.add)
+    return resolve_candidates(spec, study_catalog(load_catalog(), hardware), problems.add)
 
 
 def uses_whole_arm(spec: StudySpec) -> bool:

@@ -903,7 +903,10 @@ def _codesign(
         spec.motion.model_dump(),
         [c.as_dict() for c in setup.codesign],
         None if optimum is None else {k: float(v) for k, v in optimum.items()},
+        None if spec.validation is None else spec.validation.model_dump(),
+        spec.hardware.servo_period_ms,
     )
+    requirement = _sizing_requirement(run, problem, optimum)
     with run.progress.task(f"codesign {name}", total) as advance:
         result, designs = run.cached(
             "codesign:result",
@@ -911,6 +914,7 @@ def _codesign(
             lambda: run_codesign(
                 spec, problem, setup.arm, catalog, setup.codesign, setup.hardware,
                 run.mapper("codesign:candidate", advance), parameters=optimum,
+                requirement=requirement,
             ),
             label=name,
         )  # fmt: skip
@@ -940,6 +944,33 @@ def _codesign(
     if cd.validate_cycle and spec.validation is not None and spec.validation.enabled:
         moves = (_cycle_move(run, chosen, hardware),)
     return block, chosen, hardware, moves
+
+
+def _sizing_requirement(run: _Run, problem: Any, optimum: Any) -> Any:
+    """The design requirement the co-design's sequential parts are sized for
+    (:class:`design.sizing.SizingRequirement`): the study's validation moves as given
+    (``validation.moves``, ``thesis`` = the source's; their profile at the arm's Table 6.1
+    limits, never the time-optimal retiming, which needs the parts) on the sequential
+    mechanism, with the validation's payload and duty cycle and the servo period. None
+    (the engine's default, the source's moves) without a validation section or an
+    optimum."""
+    from design.sizing import SizingRequirement
+
+    vspec = run.spec.validation
+    if vspec is None or not vspec.enabled or optimum is None:
+        return None
+    arm = designed_arm(run.setup.arm, problem, optimum)
+    given = "the source's moves (validation.moves: thesis)" if vspec.moves == "thesis" else (
+        "the study's validation moves"
+    )
+    return SizingRequirement(
+        _given_moves(run, arm),
+        payload_kg=vspec.payload_kg,
+        dwell_s=vspec.duty_cycle.dwell_s,
+        ambient_c=vspec.duty_cycle.ambient_c,
+        dt=1e-3 * run.spec.hardware.servo_period_ms,
+        description=f"{given} as given, at the arm's Table 6.1 speed and acceleration limits",
+    )
 
 
 def _cycle_move(run: _Run, arm: hc.Arm, hardware: tuple[Any, ...]) -> Any:

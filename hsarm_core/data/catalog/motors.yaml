@@ -102,6 +102,7 @@ motors:
     thermal_resistance_K_per_W: {value: 1.93, source: "estimate: not on the nameplate; copper loss at the holding current 1.5 x 1.5 ohm x (4.8 A)^2 = 52 W giving a 100 K rise"}
     thermal_time_constant_s: {value: 780, source: "computed: nameplate 0x9009:18 'thermal time constant of the motor' 7800 ([psi-ecmccfg]) read in units of 0.1 s: Beckhoff's drives take the nameplate 'Motor thermal constant' 'scaled to seconds' (object 32C8:01, default 540 s = the AM8112's 5400) [beckhoff-amp8000-32c8], and [psi-ecmccomp] writes this motor's I2T constant 1010 into a field in 0.1 s; 7800 s (2.2 h) is implausible for a motor of this size"}
     max_winding_temperature_C: {value: 140, source: "Beckhoff nameplate 0x9009:16 motor temperature error threshold (1400 x 0.1 C) [psi-ecmccfg]"}
+    mass_kg: {value: 1.1, source: "estimate: not found for the AM8100 series; a 58 mm flange servo motor of two stacks, as the Beckhoff AM3022 (1.10 kg without brake, Beckhoff AM3000 documentation, weights table, read via a public manual mirror)"}
 
   beckhoff_am8131_0fh0:
     kind: brushless_ac
@@ -120,6 +121,7 @@ motors:
     max_speed_rpm: {value: 10000, source: "Beckhoff AM8131 nameplate maximum speed 10000 rpm [psi-ecmccfg] (5406 rpm at a 48 V bus after auto-configuration)"}
     thermal_resistance_K_per_W: {value: 1.6, source: "estimate: copper loss at the rated current 1.5 x 1.7 ohm x (4.95 A)^2 = 62 W giving a 100 K rise"}
     thermal_time_constant_s: {value: 721, source: "estimate: the 721 of [psi-ecmccfg] and [psi-ecmccomp] goes into the terminal field (in 0.1 s) that [psi-ecmccomp] fills with the AM8122's nameplate I2T constant (1010), so it is this motor's winding (I2T) constant, 72.1 s, not the motor's; the motor's is taken as 10 x that, between the nameplate ratios of the AM8112 (540 s / 41.9 s = 12.9) and the AM8122 (780 s / 101 s = 7.7)"}
+    mass_kg: {value: 1.55, source: "estimate: not found for the AM8100 series; a 72 mm flange servo motor of one stack, as the Beckhoff AM3031 (1.55 kg without brake, Beckhoff AM3000 documentation, weights table, read via a public manual mirror)"}
 
   maxon_re_65_353297:
     kind: dc_brush
@@ -282,6 +284,7 @@ motors:
     thermal_resistance_K_per_W: {value: 2.41, source: "computed: 100 K / (1.5 x 1.25 ohm x (4.7 A)^2 = 41.4 W) - the rating basis of [beckhoff-am8100-td] (40 C ambient, 100 K over-temperature at M0) with the cold resistance"}
     thermal_time_constant_s: {value: 540, source: "computed: nameplate 0x9009:18 motor thermal constant 5400 ([psi-ecmccfg]) x 0.1 s; unit per [beckhoff-amp8000-32c8] ('scale it to seconds', default 540 s)"}
     max_winding_temperature_C: {value: 140, source: "[psi-ecmccfg] nameplate 0x9009:16 motor shut-down temperature 1400 x 0.1 C (warning 120 C, 0x9009:15)"}
+    mass_kg: {value: 0.74, source: "estimate: not found for the AM8100 series; as the AM8012 of the same 40 mm flange and two stacks (0.74 kg without brake, Beckhoff AM8000/AM8500 documentation, weights table, read via a public manual mirror)"}
 
   beckhoff_am8111_xfx0:
     kind: brushless_ac
@@ -302,6 +305,7 @@ motors:
     thermal_resistance_K_per_W: {value: 3.33, source: "estimate: 100 K / the estimated 30 W standstill copper loss (Beckhoff rating basis, [beckhoff-am8100-td])"}
     thermal_time_constant_s: {value: 341, source: "estimate: ecmccomp MOT_THERM_CONST 341 x 0.1 s = 34.1 s is the I2T (winding) constant; motor constant taken as 10 x that, the mean of the AM8112 (540 s / 41.9 s = 12.9) and AM8122 (780 s / 101 s = 7.7) nameplate ratios"}
     max_winding_temperature_C: {value: 140, source: "estimate: as the AM8112 nameplate shut-down temperature (140 C)"}
+    mass_kg: {value: 0.62, source: "estimate: not found for the AM8100 series; as the AM8011 of the same 40 mm flange and one stack (0.62 kg without brake, Beckhoff AM8000/AM8500 documentation, weights table)"}
 
   beckhoff_am8113_xxx0:
     kind: brushless_ac
@@ -320,6 +324,7 @@ motors:
     thermal_resistance_K_per_W: {value: 2.0, source: "estimate: 100 K / the estimated 50 W standstill copper loss ([beckhoff-am8100-td] rating basis)"}
     thermal_time_constant_s: {value: 531, source: "estimate: 10 x ecmccomp's I2T constant 53.1 s (ratio as the AM8111 entry)"}
     max_winding_temperature_C: {value: 140, source: "estimate: as the AM8112 nameplate (140 C)"}
+    mass_kg: {value: 0.86, source: "estimate: not found for the AM8100 series; as the AM8013 of the same 40 mm flange and three stacks (0.86 kg without brake, Beckhoff AM8000/AM8500 documentation, weights table)"}
 
   beckhoff_am8121_xfx0:
     kind: brushless_ac
@@ -339,6 +344,7 @@ motors:
     thermal_resistance_K_per_W: {value: 2.0, source: "estimate: 100 K / the estimated 50 W standstill copper loss ([beckhoff-am8100-td] rating basis)"}
     thermal_time_constant_s: {value: 564, source: "estimate: 10 x ecmccomp's I2T constant 56.4 s (ratio as the AM8111 entry)"}
     max_winding_temperature_C: {value: 140, source: "estimate: as the AM8112 nameplate (140 C)"}
+    mass_kg: {value: 0.82, source: "estimate: not found for the AM8100 series; a 58 mm flange servo motor of one stack, as the Beckhoff AM3021 (0.82 kg without brake, Beckhoff AM3000 documentation, weights table)"}
 
   # ---------------------------------------------------------------------------------------
   # maxon EC 45 flat 70 W, current (provisional) part family 6516xx (brushless_dc: block
