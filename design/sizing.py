@@ -383,7 +383,9 @@ def size_parts(
     else:
         per_joint = [list(o) for o in options]
         if len(per_joint) != J:
-            raise ModelError(f"options: expected one list per chosen joint ({J}), got {len(per_joint)}")
+            raise ModelError(
+                f"options: expected one list per chosen joint ({J}), got {len(per_joint)}"
+            )
     terms = move_terms(arm, requirement)
     chosen, masses, inertias, checks, n_opts, n_eval, sources = [], [], [], [], [], [], []
     for jp, j in enumerate(settings.joints):

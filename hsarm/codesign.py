@@ -585,8 +585,7 @@ def codesign_summary(
                     for k in ("sequential", "codesign")
                 },
                 **{
-                    k: speed_comparison(v["drive_trains"], v.get("speeds"))
-                    for k, v in refs.items()
+                    k: speed_comparison(v["drive_trains"], v.get("speeds")) for k, v in refs.items()
                 },
             },
             "speed_target_deg_s": SPEED_TARGET_DEG_S,

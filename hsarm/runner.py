@@ -960,8 +960,10 @@ def _sizing_requirement(run: _Run, problem: Any, optimum: Any) -> Any:
     if vspec is None or not vspec.enabled or optimum is None:
         return None
     arm = designed_arm(run.setup.arm, problem, optimum)
-    given = "the source's moves (validation.moves: thesis)" if vspec.moves == "thesis" else (
-        "the study's validation moves"
+    given = (
+        "the source's moves (validation.moves: thesis)"
+        if vspec.moves == "thesis"
+        else ("the study's validation moves")
     )
     return SizingRequirement(
         _given_moves(run, arm),

@@ -72,17 +72,27 @@ CHECK_NOTES: dict[str, str] = {
 _DEFAULT_NOTE = "as the validation section defines it (the closed-loop verdict table)."
 
 
+def _designs(cd: Mapping[str, Any]) -> list[tuple[str, str, Mapping[str, Any]]]:
+    """(key, column label, block): the sequential design, each reference, the co-design."""
+    out = [("sequential", "sequential", cd.get("sequential") or {})]
+    for key, block in (cd.get("references") or {}).items():
+        out.append((key, "reference: " + key.replace("_", " "), block or {}))
+    out.append(("codesign", "co-designed", cd.get("codesign") or {}))
+    return out
+
+
 def _design_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
-    seq, co = cd.get("sequential") or {}, cd.get("codesign") or {}
+    designs = [d for _, _, d in _designs(cd)]
     rows: list[list[Any]] = [
-        ["cycle time (time-optimal)", "s", seq.get("cycle_time_s"), co.get("cycle_time_s")],
-        ["sustained cycle time", "s", seq.get("sustained_cycle_time_s"), co.get("sustained_cycle_time_s")],
-        ["moving mass", "kg", seq.get("moving_mass_kg"), co.get("moving_mass_kg")],
+        ["cycle time (time-optimal)", "s", *(d.get("cycle_time_s") for d in designs)],
+        ["sustained cycle time", "s", *(d.get("sustained_cycle_time_s") for d in designs)],
+        ["co-designed / this sustained cycle time", "-",
+         *(_ratio((cd.get("codesign") or {}).get("sustained_cycle_time_s"),
+                  d.get("sustained_cycle_time_s")) for d in designs)],
+        ["moving mass", "kg", *(d.get("moving_mass_kg") for d in designs)],
     ]  # fmt: skip
-    s_tr = {p["joint"]: p for p in seq.get("drive_trains") or []}
-    c_tr = {p["joint"]: p for p in co.get("drive_trains") or []}
-    for j in sorted(set(s_tr) | set(c_tr)):
-        a, b = s_tr.get(j, {}), c_tr.get(j, {})
+    trains = [{p["joint"]: p for p in d.get("drive_trains") or []} for d in designs]
+    for j in sorted({j for t in trains for j in t}):
         for label, key, unit in (
             ("motor", "motor", None),
             ("harmonic drive", "harmonic_drive", None),
@@ -90,7 +100,42 @@ def _design_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
             ("gear ratio", "gear_ratio", "-"),
             ("cycle's peak joint speed", "peak_joint_speed_deg_s", "deg/s"),
         ):
-            rows.append([f"joint {j}: {label}", unit or "", a.get(key), b.get(key)])
+            rows.append(
+                [f"joint {j}: {label}", unit or "", *(t.get(j, {}).get(key) for t in trains)]
+            )
+    return rows
+
+
+def _ratio(a: Any, b: Any) -> float | None:
+    if a is None or b is None or not b:
+        return None
+    return float(a) / float(b)
+
+
+def _sizing_rows(sizing: Mapping[str, Any]) -> list[list[Any]]:
+    rows = []
+    checks = sizing.get("checks") or []
+    for p in sizing.get("parts") or []:
+        j = p.get("joint")
+        mine = [
+            c
+            for c in checks
+            if c.get("joint") == j and c.get("value") is not None and c.get("limit")
+        ]
+        worst = max(mine, key=lambda c: float(c["value"]) / float(c["limit"]), default=None)
+        src = p.get("mass_sources") or {}
+        est = [
+            k.replace("_", " ")
+            for k in ("motor", "harmonic_drive")
+            if (src.get(k) or {}).get("estimate")
+        ]
+        rows.append([
+            j, p.get("motor"), p.get("harmonic_drive"), p.get("amplifier"), p.get("gear_ratio"),
+            p.get("motor_drive_mass_kg"), ", ".join(est) or "none",
+            f"{p.get('evaluated')} of {p.get('options')}",
+            None if worst is None else f"{worst['name']} ({worst.get('move')})",
+            None if worst is None else float(worst["value"]) / float(worst["limit"]),
+        ])  # fmt: skip
     return rows
 
 
@@ -104,17 +149,18 @@ def _speed_range(speeds: Sequence[float]) -> str | None:
 
 def _speed_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
     speeds = cd.get("joint_speeds") or {}
-    seq = {r["joint"]: r for r in speeds.get("sequential") or []}
-    co = {r["joint"]: r for r in speeds.get("codesign") or []}
     commercial = cd.get("commercial_speeds_deg_s") or {}
     rows = []
-    for j in sorted(set(seq) | set(co)):
-        c = co.get(j, {})
-        rows.append([
-            j, (seq.get(j) or {}).get("peak_deg_s"), c.get("peak_deg_s"),
-            cd.get("speed_target_deg_s"), "yes" if c.get("reaches_target") else "no",
-            _speed_range([s[j - 1] for s in commercial.values() if len(s) >= j]),
-        ])  # fmt: skip
+    for key, label, _ in _designs(cd):
+        for r in speeds.get(key) or []:
+            j = r["joint"]
+            rows.append([
+                label, j, r.get("peak_deg_s"), r.get("peak_dh_deg_s"),
+                "yes" if r.get("reaches_target") else "no",
+                r.get("active_limit_at_peak"),
+                (r.get("lowest_cap") or "").replace("_", " ") or None, r.get("lowest_cap_deg_s"),
+                _speed_range([s[j - 1] for s in commercial.values() if len(s) >= j]),
+            ])  # fmt: skip
     return rows
 
 
@@ -208,9 +254,8 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
             "the standard cycle ({payload} kg at the tool, from {start} m across {dirn}; "
             "summary.json codesign.cycle). Method: {method}. Of {n} candidate part sets, "
             "{ev} were evaluated (the time-optimal cycle and its checks) and {pr} pruned by "
-            "their bound. The sequential design is the source's practice: the mechanism by "
-            "the study's objectives first, then the parts for it, then the cycle. Gain "
-            "(co-designed / sequential sustained cycle time): <b>{gain}</b>.",
+            "their bound; exact: {exact}. Gain (co-designed / sequential sustained cycle time): "
+            "<b>{gain}</b>{refgain}.",
             joints=", ".join(str(j) for j in cd.get("joints") or []),
             mech=cd.get("mechanism"),
             obj=str(cd.get("objective", "")).replace("_", " "),
@@ -222,9 +267,45 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
             n=cd.get("n_candidates"),
             ev=cd.get("n_evaluated"),
             pr=cd.get("n_pruned"),
+            exact="yes" if cd.get("exact") else f"no (stopped with a gap of {fmt(cd.get('gap'))} s)",
             gain=fmt(cd.get("gain")),
+            refgain="".join(
+                f"; against the reference {k.replace('_', ' ')}: {fmt((v or {}).get('gain'))}"
+                for k, v in (cd.get("references") or {}).items()
+            ),
         )
     )  # fmt: skip
+    for key, label, d in _designs(cd):
+        if d.get("how"):
+            sec.p(html("<b>{}</b> (summary.json codesign.{}): {}.", label.capitalize(),
+                       key if key in ("sequential", "codesign") else "references." + key,
+                       str(d["how"]).rstrip(".")))  # fmt: skip
+    sizing = (cd.get("sequential") or {}).get("sizing") or {}
+    if sizing:
+        sec.add(
+            doc.table(
+                [("joint", None), ("motor", None), ("harmonic drive", None), ("amplifier", None),
+                 ("ratio", "-"), ("motor + drive mass", "kg"), ("mass estimated", None),
+                 ("options tried", None), ("least margin: check (move)", None),
+                 ("value / limit", "-")],
+                _sizing_rows(sizing),
+                html(
+                    "The sequential sizing (summary.json codesign.sequential.sizing): on the "
+                    "moves {moves} ({req}; {payload} kg), at ratios {ratios}, objective: {obj}. "
+                    "Every check of the verdict table on each move's planned trace (Newton-Euler "
+                    "torques, the drive train's reflected inertia, the gear's efficiency and "
+                    "friction; each move repeated back to back with the validation's dwell); it "
+                    "leaves out the controller's feedback share, which the closed-loop validation "
+                    "holds. Masses: the catalogue's mass_kg, 'estimate' where its source says so.",
+                    moves=", ".join(sizing.get("moves") or []), req=sizing.get("requirement"),
+                    payload=fmt(sizing.get("payload_kg")),
+                    ratios=", ".join(f"1:{fmt(r)}" for r in sizing.get("ratios") or []),
+                    obj=sizing.get("objective"),
+                ),
+                numeric=[True, False, False, False, True, True, False, False, False, True],
+                compact=True,
+            )
+        )  # fmt: skip
     binding = cd.get("binding") or []
     if binding:
         sec.warning(
@@ -242,9 +323,10 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
                 ),
             )
         )
+    cols = [("quantity", None), ("unit", None)] + [(label, None) for _, label, _ in _designs(cd)]
     sec.add(
         doc.table(
-            [("quantity", None), ("unit", None), ("sequential", None), ("co-designed", None)],
+            cols,
             _design_rows(cd),
             "The sequential and the co-designed arm (summary.json codesign.sequential and "
             ".codesign; tables/codesign_designs.csv). Cycle times from the time-optimal "
@@ -252,7 +334,7 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
             "least extra dwell that keeps every motor within its RMS torque and winding "
             "temperature; the moving mass is the mechanism's links (the parts of joints 1-3 "
             "sit on the base and turret and are not counted).",
-            numeric=[False, False, True, True],
+            numeric=[False, False] + [True] * (len(cols) - 2),
         )
     )
     speed = _speed_rows(cd)
@@ -260,21 +342,34 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
         sec.add(
             doc.table(
                 [
+                    ("design", None),
                     ("joint", None),
-                    ("sequential peak", "deg/s"),
-                    ("co-designed peak", "deg/s"),
-                    ("target", "deg/s"),
-                    ("reaches it", None),
+                    ("peak, actuator", "deg/s"),
+                    ("peak, DH joint", "deg/s"),
+                    (f"reaches {fmt(cd.get('speed_target_deg_s'))}", None),
+                    ("active limit at the peak", None),
+                    ("lowest speed cap", None),
+                    ("cap", "deg/s"),
                     ("commercial arms", "deg/s"),
                 ],
                 speed,
-                "The largest joint speed the cycle reaches (summary.json codesign.joint_speeds) "
-                "against the 400 deg/s target and the range of the rated joint speeds of the "
-                "commercial small arms the validation compares with ("
+                "The largest speed each joint reaches on the cycle (summary.json "
+                "codesign.joint_speeds, from the re-timed cycle sampled every 1 ms): the "
+                "actuator's (what motor and drive turn; the five-bar's joint 3 is the crank, "
+                "whose absolute angle is theta2 + theta3) is the one compared with the "
+                "target, the DH joint's beside it. The active limit is the time-optimal "
+                "program's limit with the least slack on the segment where that speed "
+                "peaks (its engine label: motor_current, voltage, drive_input_speed, ... "
+                "and joint); the lowest speed cap is the least of the motor's maximum speed, "
+                "the drive's maximum input speed and the no-load speed at the amplifier's "
+                "output voltage, each over the ratio. A joint below the target whose active "
+                "limit is not its own speed or voltage is held back by the cycle's path and "
+                "the other limits, not by a speed cap. Commercial arms: the range of the "
+                "rated joint speeds of "
                 + ", ".join(cd.get("commercial_speeds_deg_s") or {})
-                + "; their sources in the References). "
-                "The cycle asks for what its 305 mm stroke needs: a joint below the target may "
-                "be held back by the cycle, not the drive.",
+                + " (their sources in the References).",
+                numeric=[False, True, True, True, False, False, False, True, False],
+                compact=True,
             )
         )
     fig = _candidates_figure(out, cd)

@@ -1,6 +1,9 @@
-# Run time: tens of minutes on 2 cores (every base-class catalogue motor and harmonic
-# drive at five ratios on joints 1-3; the exact selection stops at max_evaluations and then
-# reports its gap). Narrow codesign.parts to a shortlist for a quick run.
+# Run time: a few minutes on 2 cores (see README). The co-design's candidate parts are a
+# shortlist (codesign.parts below, and why); `parts: {motors: all, harmonic_drives: all,
+# amplifiers: suited}` is the full base-class catalogue, which runs for tens of minutes and
+# whose exact selection stops at max_evaluations (then `codesign.exact` is false, with the
+# gap): the bound (the time-optimal cycle time of one joint's limits) does not see the
+# thermal dwell that sets the sustained cycle, so it prunes little.
 # Issue 13: the drive train co-designed with the mechanism for the standard cycle.
 #
 # The thesis five-bar (the variables, bounds and constraints of studies/thesis.yaml) with
@@ -9,7 +12,12 @@
 # suits the motor (design.codesign), together with the mechanism's masses and offsets,
 # for the shortest sustained time of the standard 25/305/25 mm cycle [adept-cycle] with
 # 1 kg at the tool. The baseline is the sequential practice: the mechanism by the
-# study's objectives first, then the parts, then the trajectory. The co-designed arm
+# study's objectives first, then the parts sized for the design requirement before any
+# cycle exists (the lightest motor + drive at the source's 1:100 with an amplifier that
+# pass every check on the validation moves below: the source's moves at Table 6.1's
+# limits, back to back, 1 kg; design/sizing.py), then the cycle timed with them. The
+# earlier baseline (the parts chosen for the cycle itself at 1:100) is reported beside it
+# (summary.json codesign.references). The co-designed arm
 # replaces the selected one: it is the arm exported, validated in closed loop (the
 # source's moves and the cycle itself) and timed in the motion section.
 #
@@ -116,7 +124,20 @@ codesign:
   joints: [1, 2, 3]
   ratios: [50, 80, 100, 120, 160]
   objective: sustained_cycle_time
-  parts: {motors: all, harmonic_drives: all, amplifiers: suited}
+  # The shortlist: 12 options per joint, 1728 part sets, every one evaluated or pruned by
+  # its bound (exact). Why these: a pass over every base-class option of the catalogue
+  # (and the study's own amplifiers) alone on this cycle, at the sequential mechanism
+  # (the engine's per-option bound and its joint's own sustained period), ranks the
+  # AM8131 and the AM8122 on the study's 400 V drive first on every joint: on CSG-20 at
+  # 80-120 the shortest joint-alone sustained periods, on CSG-25 the fastest joint-alone
+  # cycles; and the AM8131 on CSG-25-100 is the only candidate that passes the source's
+  # moves on joint 1 at 1:100, which the sequential sizing needs. Ratios 50 and 160, size
+  # 32 and the other motors and amplifiers come back with the full catalogue (`parts:
+  # {motors: all, harmonic_drives: all, amplifiers: suited}`, tens of minutes, inexact).
+  parts:
+    motors: [beckhoff_am8122_0fh1, beckhoff_am8131_0fh0]
+    harmonic_drives: [hd_csg_20_80, hd_csg_20_100, hd_csg_20_120, hd_csg_25_80, hd_csg_25_100, hd_csg_25_120]
+    amplifiers: [servo_drive_400v_5a]
   compare: sequential
   validate_cycle: true
 
@@ -125,4 +146,4 @@ validation:
   repetitions: 10
   moves: thesis
 
-executor: local
+executor: processes:2
