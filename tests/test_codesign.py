@@ -208,13 +208,31 @@ def test_codesign_summary_follows_the_contract(five_bar, catalog, thesis_setup):
         n_outer=1,
         max_iter=2,
     )
+    from design.sizing import SizingRequirement
+    from hsarm_core.validate import make_move, thesis_moves
+
+    full = problem.parameters({n: params[n] for n in problem.variable_names})
+    built = design_to_arm(thesis_setup.base_arm, problem.mechanism, full)
+    # the source's base_240 at half speed (the Goldline cannot hold its moves back to back)
+    t = thesis_moves(built)[0].trajectory
+    half = make_move(built, "base_120", t.q_start, t.q_end, speed_fraction=0.5)
+    requirement = SizingRequirement((half,), description="base_240 at half speed")
     res = codesign(
         problem, thesis_setup.base_arm, catalog, CycleSpec(), settings,
-        base_hardware=thesis_setup.hardware, parameters=params,
+        base_hardware=thesis_setup.hardware, parameters=params, requirement=requirement,
     )  # fmt: skip
     s = json.loads(json.dumps(res.to_summary()))
-    assert {"cycle", "sequential", "codesign", "gain"} <= set(s)
-    for key in ("sequential", "codesign"):
+    assert {"cycle", "sequential", "codesign", "gain", "references"} <= set(s)
+    ref = s["references"]["parts_for_cycle_at_1_100"]
+    assert ref["gear_ratios"] == [100.0, 100.0, 100.0] and ref["how"]
+    assert ref["gain"] == pytest.approx(
+        res.codesign.sustained_cycle_time_s / ref["sustained_cycle_time_s"]
+    )
+    sizing = s["sequential"]["sizing"]
+    assert sizing["moves"] == ["base_120"] and sizing["passed"]
+    assert "before" in s["sequential"]["how"]
+    for key in ("sequential", "codesign", "references"):
+        block = s[key] if key != "references" else ref
         for field in (
             "cycle_time_s",
             "sustained_cycle_time_s",
@@ -222,8 +240,11 @@ def test_codesign_summary_follows_the_contract(five_bar, catalog, thesis_setup):
             "parts",
             "gear_ratios",
         ):
-            assert field in s[key]
-        assert len(s[key]["parts"]) == len(s[key]["gear_ratios"]) == 3
+            assert field in block
+        assert len(block["parts"]) == len(block["gear_ratios"]) == 3
+    for v in s["codesign"]["speeds"]:
+        assert v["peak_actuator_deg_s"] > 0 and v["active_limit_at_peak"]
+        assert v["lowest_cap"] in v["speed_caps_deg_s"]
     assert s["sequential"]["gear_ratios"] == [100.0, 100.0, 100.0]
     seq, co = res.sequential.sustained_cycle_time_s, res.codesign.sustained_cycle_time_s
     assert s["gain"] == pytest.approx(co / seq)

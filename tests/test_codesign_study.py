@@ -159,18 +159,34 @@ def _write(tmp: Path, text: str, name: str = "cd.yaml") -> Path:
 # --- schema and resolution ---------------------------------------------------------------
 
 
-def test_the_bundled_study_resolves_its_candidates_from_the_catalogue():
+FULL_PARTS = "  parts: {motors: all, harmonic_drives: all, amplifiers: suited}\n"
+
+
+def test_the_bundled_study_names_its_shortlist():
     setup = prepare_study(STUDY)
     cd = setup.spec.codesign
     assert cd is not None and cd.joints == [1, 2, 3] and cd.objective == "sustained_cycle_time"
-    catalog = load_catalog()
+    for c in setup.codesign:
+        assert c.motors == tuple(cd.parts.motors)
+        assert c.harmonic_drives == tuple(cd.parts.harmonic_drives)
+        assert c.amplifiers == ("servo_drive_400v_5a",)  # the study's own 400 V drive
+    assert sum(c.n_combinations for c in setup.codesign) == 3 * 12
+
+
+def test_the_full_catalogue_resolves_its_candidates(tmp_path):
+    text = STUDY.read_text()
+    i, j = text.index("  parts:\n    motors:"), text.index("  compare: sequential")
+    setup = prepare_study(_write(tmp_path, text[:i] + FULL_PARTS + text[j:]))
+    cd = setup.spec.codesign
+    assert cd is not None
+    catalog = glue.study_catalog(load_catalog(), setup.hardware)  # with the study's parts
     assert [c.joint for c in setup.codesign] == [1, 2, 3]
     for c in setup.codesign:
         assert c.joint_class == "base"
-        assert set(c.motors) == set(catalog.names("motor", "base"))
+        assert set(c.motors) == set(load_catalog().names("motor", "base"))
         # 'all' drives of the class, only at the study's ratios
         assert {catalog.harmonic_drive(d).ratio for d in c.harmonic_drives} <= set(cd.ratios)
-        assert set(c.harmonic_drives) <= set(catalog.names("harmonic_drive", "base"))
+        assert set(c.harmonic_drives) <= set(load_catalog().names("harmonic_drive", "base"))
         for m in c.motors:  # 'suited': each motor with the amplifiers made for its kind
             kind = catalog.motor(m).kind
             assert c.amplifiers_of(m)
@@ -429,11 +445,31 @@ def test_a_resumed_run_reuses_the_codesign_and_ends_with_the_same_summary(
 
 @pytest.fixture(scope="module")
 def engine_run(tmp_path_factory):
-    """The reduced study with the real engine: joints 2-3, two motors x two drives."""
+    """The reduced study with the real engine: joints 2-3, two motors x two drives, the
+    study's 400 V drive and a 2 s dwell between the validation moves (the 48 V terminal of
+    SMALL_CODESIGN cannot size them for the shoulder move back to back:
+    test_an_unsizable_sequential_design_is_one_line)."""
     tmp = tmp_path_factory.mktemp("codesign_engine")
     out = tmp / "run"
-    summary = run_study(_write(tmp, _small_text()), out_dir=out, quiet=True, report=False)
+    text = _small_text(SMALL_CODESIGN.replace("[beckhoff_elm7221]", "[servo_drive_400v_5a]"))
+    # the shoulder move with 2 s at rest between repetitions (the sizing's duty cycle)
+    text = text.replace("  repetitions: 2\n", "  repetitions: 2\n  duty_cycle: {dwell_s: 2.0}\n")
+    # ... and the crank (theta2 + theta3) still: at 1:100 its drive cannot turn 480 deg/s
+    text = text.replace("to_deg: [10, 40, -10, 0, 0, 0]", "to_deg: [10, 40, -50, 0, 0, 0]")
+    summary = run_study(_write(tmp, text), out_dir=out, quiet=True, report=False)
     return summary, out
+
+
+def test_an_unsizable_sequential_design_is_one_line(tmp_path, capsys):
+    """No candidate passes the validation moves at 1:100: one line, exit 2, no summary."""
+    from hsarm.cli import main
+
+    out = tmp_path / "run"
+    code = main(["run", str(_write(tmp_path, _small_text())), "--out", str(out), "--quiet"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code != 0 and len(err) == 1, err
+    assert "sequential sizing: no candidate drive train of joint 2" in err[0]
+    assert "Traceback" not in err[0] and not (out / "summary.json").exists()
 
 
 def test_the_engine_run_keeps_the_contract_and_exports_its_choice(engine_run):
