@@ -33,10 +33,14 @@ Issue 13, items 1-3. Three pieces:
   greedy profile, so the bound is as valid as the solver's monotonicity. A search that
   reaches ``CodesignSettings.max_evaluations`` stops and reports ``exact=False`` with
   the gap between the incumbent and the smallest open bound.
-* **Co-design vs sequential** (:func:`codesign`): sequential = the source's practice: the
-  mechanism optimum of the design problem (the source's objectives), then the parts chosen
-  for it at the source's 1:100 ratio (``CodesignSettings.sequential_ratios``) by the same
-  exact selection, then the time-optimal cycle. Co-design: the exact selection over every
+* **Co-design vs sequential** (:func:`codesign`): sequential = the practice, parts before
+  the trajectory: the mechanism optimum of the design problem (the source's objectives),
+  then the parts sized for the design requirement (the source's moves at Table 6.1's
+  limits, or a study's validation moves) at the source's 1:100 ratio
+  (``CodesignSettings.sequential_ratios``) by :func:`design.sizing.size_parts` (the
+  lightest that pass every check on those moves), then the time-optimal cycle with them.
+  The earlier baseline stays as a reference (``references.parts_for_cycle_at_1_100``):
+  the parts chosen *for the cycle* at 1:100 by the exact selection. Co-design: the exact selection over every
   sold ratio gives the best few part sets; for each, the mechanism variables and the
   ratios (continuous, :func:`drive_at_ratio`) are optimised together by SLSQP on the
   cycle time with its gradient from the time-optimal program's multipliers (envelope
@@ -2180,7 +2184,10 @@ def codesign(
         ),
     }
     method = (
-        f"{all_stats.method}. Sequential: {baselines['sequential']}. Co-design: the selection "
+        f"{all_stats.method}. Sequential: parts sized for the design requirement before the "
+        f"cycle (design.sizing; summary.json codesign.sequential.how and .sizing); reference "
+        f"{ref_key}: the parts chosen for the cycle at the sequential ratios by that "
+        "selection. Co-design: the selection "
         f"over ratios {list(settings.ratios)}; from its best {settings.n_outer} part sets "
         "SLSQP over the mechanism variables and the relaxed ratios (ratings interpolated "
         "linearly between sold ratios) on the cycle time, gradient by the envelope theorem "

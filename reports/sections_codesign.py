@@ -90,6 +90,9 @@ def _design_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
          *(_ratio((cd.get("codesign") or {}).get("sustained_cycle_time_s"),
                   d.get("sustained_cycle_time_s")) for d in designs)],
         ["moving mass", "kg", *(d.get("moving_mass_kg") for d in designs)],
+        ["every check passes on the cycle", "", *(_yes(d.get("passed")) for d in designs)],
+        ["failed checks, else what limits the sustained cycle", "",
+         *(", ".join(d.get("limiting") or []) or None for d in designs)],
     ]  # fmt: skip
     trains = [{p["joint"]: p for p in d.get("drive_trains") or []} for d in designs]
     for j in sorted({j for t in trains for j in t}):
@@ -104,6 +107,10 @@ def _design_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
                 [f"joint {j}: {label}", unit or "", *(t.get(j, {}).get(key) for t in trains)]
             )
     return rows
+
+
+def _yes(v: Any) -> str | None:
+    return None if v is None else ("yes" if v else "no")
 
 
 def _ratio(a: Any, b: Any) -> float | None:
@@ -276,6 +283,16 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
         )
     )  # fmt: skip
     for key, label, d in _designs(cd):
+        if d.get("passed") is False and key != "codesign":
+            sec.warning(
+                html(
+                    "The {} design fails checks on the cycle ({}): its sustained cycle time "
+                    "is the time-optimal cycle plus the thermal dwell and counts no slowing "
+                    "that would make it pass, so the gain against it compares a passing "
+                    "design with a failing one.",
+                    label, ", ".join(d.get("limiting") or []),
+                )
+            )  # fmt: skip
         if d.get("how"):
             sec.p(html("<b>{}</b> (summary.json codesign.{}): {}.", label.capitalize(),
                        key if key in ("sequential", "codesign") else "references." + key,
