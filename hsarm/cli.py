@@ -87,13 +87,21 @@ def verdict_lines(summary: dict[str, Any]) -> list[str]:
     cd = summary.get("codesign")
     if isinstance(cd, dict) and isinstance(cd.get("codesign"), dict):
         seq, co = cd.get("sequential") or {}, cd["codesign"]
-        lines.append(
+        line = (
             "co-design: sustained cycle {} s against the sequential design's {} s (gain {})".format(
                 _fmt(co.get("sustained_cycle_time_s")),
                 _fmt(seq.get("sustained_cycle_time_s")),
                 _fmt(cd.get("gain")),
             )
         )
+        if seq.get("passed") is False:
+            line += "; the sequential design fails {} check(s) on the cycle".format(
+                len([c for c in seq.get("checks") or [] if not c.get("passed")])
+            )
+        for key, ref in (cd.get("references") or {}).items():
+            if isinstance(ref, dict) and ref.get("gain") is not None:
+                line += f"; against {key}: gain {_fmt(ref['gain'])}"
+        lines.append(line)
     if summary.get("validation") is not None or summary.get("hardware_alternatives"):
         lines.append(_verdict("study hardware", summary.get("validation")))
         for alt, data in (summary.get("hardware_alternatives") or {}).items():
