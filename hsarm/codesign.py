@@ -602,8 +602,9 @@ def codesign_tables(
     (the engine's checks of both designs) and ``codesign_candidates.csv`` (every
     candidate design the engine evaluated through its ``map``)."""
     rows = []
-    for key in ("sequential", "codesign"):
-        d = block[key]
+    designs_of = {"sequential": block["sequential"], **dict(block.get("references") or {})}
+    designs_of["codesign"] = block["codesign"]
+    for key, d in designs_of.items():
         for p in d["drive_trains"]:
             rows.append(
                 {
@@ -614,9 +615,7 @@ def codesign_tables(
                     "moving_mass_kg": d["moving_mass_kg"],
                 }
             )
-    checks = [
-        {"design": key, **c} for key in ("sequential", "codesign") for c in block[key]["checks"]
-    ]
+    checks = [{"design": key, **c} for key, d in designs_of.items() for c in d["checks"]]
     cand = []
     for i, d in enumerate(designs):
         row: dict[str, Any] = {

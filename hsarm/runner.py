@@ -926,10 +926,11 @@ def _codesign(
     arm = designed_arm(setup.arm, problem, params)
     chosen = apply_hardware(arm, hardware)
     notes = {
-        "codesign_designs.csv": "the sequential and the co-designed drive trains: parts, gear "
-        "ratio and the cycle's peak speed per co-designed joint, cycle times, moving mass",
-        "codesign_checks.csv": "the engine's checks of the sequential and the co-designed "
-        "design over the cycle (summary.json codesign.<design>.checks)",
+        "codesign_designs.csv": "the sequential, the reference (summary.json "
+        "codesign.references) and the co-designed drive trains: parts, gear ratio and the "
+        "cycle's peak speed per co-designed joint, cycle times, moving mass",
+        "codesign_checks.csv": "the engine's checks of the sequential, the reference and the "
+        "co-designed design over the cycle (summary.json codesign.<design>.checks)",
         "codesign_candidates.csv": "every candidate design the engine evaluated through the "
         "executor: cycle and sustained cycle time, moving mass, parts and ratios",
     }
