@@ -987,6 +987,14 @@ class NaturalFrequencyLimit(ConstraintSpec):
     :func:`hsarm_core.stiffness.first_natural_frequency` of the designed arm
     (``drive_torque='zero'``, the summary's call) to rounding (tested to 1e-9).
 
+    ``modes='without_base'``: the same model with **joint 1 held rigid** (its row and
+    column of M and K removed, the eigenproblem of joints 2..n): the base's mode is set
+    by the turret and the base drive, which no design variable of the drive links
+    moves, so a study whose base drive caps the all-joint figure bounds the rest. The
+    value equals ``first_natural_frequency`` of the designed arm with joint 1 rigid
+    (tested); the summary keeps the all-joint figure and says whether it meets the
+    bound (``stiffness.requirement``, docs/output.md).
+
     ``modes='joints_2_3'``: the modes of the joints 2-3 drive alone, base and wrist
     locked. ``K v = w^2 H v`` with H the joints 2-3 inertia in actuator coordinates
     (the whole arm's, :mod:`design.whole_arm`, at every point, wrist sample and payload
@@ -1006,21 +1014,22 @@ class NaturalFrequencyLimit(ConstraintSpec):
     kind: ClassVar[str] = "natural_frequency"
     min_frequency_hz: float = 0.0
     stiffness_nm_per_rad: tuple[float, ...] = ()
-    modes: Literal["all", "joints_2_3"] = "all"
+    modes: Literal["all", "without_base", "joints_2_3"] = "all"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.min_frequency_hz) and self.min_frequency_hz > 0):
             raise ModelError(
                 f"natural_frequency.min_frequency_hz: must be > 0, got {self.min_frequency_hz!r}"
             )
-        if self.modes not in ("all", "joints_2_3"):
+        if self.modes not in ("all", "without_base", "joints_2_3"):
             raise ModelError(
-                f"natural_frequency.modes: expected 'all' or 'joints_2_3', got {self.modes!r}"
+                "natural_frequency.modes: expected 'all', 'without_base' or 'joints_2_3', "
+                f"got {self.modes!r}"
             )
         k = tuple(float(v) for v in self.stiffness_nm_per_rad)
-        if self.modes == "all" and k:
+        if self.modes != "joints_2_3" and k:
             raise ModelError(
-                "natural_frequency.stiffness_nm_per_rad: modes 'all' takes the drives' K1 "
+                f"natural_frequency.stiffness_nm_per_rad: modes {self.modes!r} takes the drives' K1 "
                 f"from the all-joint model (ArmFrequencyModel.stiffness), got {k}"
             )
         if self.modes == "joints_2_3" and (
@@ -1051,7 +1060,7 @@ class NaturalFrequencyLimit(ConstraintSpec):
         return member_springs(ev.mechanism, ev.members, ev.design_parameters)[0]
 
     def entries(self, ev: Evaluation) -> list[ConstraintEntry]:
-        if self.modes == "all":
+        if self.modes != "joints_2_3":
             return self._all_entries(ev)
         from hsarm_core.stiffness import frequency_margins
 
@@ -1073,8 +1082,18 @@ class NaturalFrequencyLimit(ConstraintSpec):
         return [ConstraintEntry(self.kind, label, value, float(self.min_frequency_hz), ">=",
                                 "Hz", le=tuple(le))]  # fmt: skip
 
+    @property
+    def rigid_joints(self) -> tuple[int, ...]:
+        """Actuators (0-based) the all-joint model holds rigid: joint 1 for
+        ``'without_base'``, none for ``'all'``."""
+        return (0,) if self.modes == "without_base" else ()
+
     def _all_entries(self, ev: Evaluation) -> list[ConstraintEntry]:
-        """The all-joint rows (:mod:`design.arm_frequency`); the value with NumPy only."""
+        """The all-joint rows (:mod:`design.arm_frequency`); the value with NumPy only.
+
+        ``'without_base'``: the same rows with joint 1 left out of the factorisation
+        and of the eigen-solve (compliance 0: rigid, :func:`hsarm_core.stiffness.first_frequencies`).
+        """
         from hsarm_core.stiffness import first_frequencies, frequency_margins
 
         model = ev.arm_frequency
@@ -1092,7 +1111,8 @@ class NaturalFrequencyLimit(ConstraintSpec):
         # the design-independent joints (the wrist) first: their pivots are numbers, checked
         # once (Sylvester's law holds in any symmetric order), the rest the Schur complement
         fixed = model.fixed_joints
-        order = [*fixed, *(j for j in range(model.n_joints) if j not in fixed)]
+        rigid = self.rigid_joints
+        order = [*fixed, *(j for j in range(model.n_joints) if j not in fixed + rigid)]
         Mp = [[M[i][j] for j in order] for i in order]
         D = frequency_margins(_Rows(Mp), [1.0 / c[j] for j in order], self.min_frequency_hz)
         rows = [-d / model.stiffness[j] for d, j in zip(D, order, strict=True)]
@@ -1101,10 +1121,16 @@ class NaturalFrequencyLimit(ConstraintSpec):
         if ev.symbolic:
             value: Any = math.nan  # reported with NumPy (DesignProblem.evaluate)
         else:
-            value = float(np.min(first_frequencies(_columns(c, model.n_points),
+            cv = [0.0 if j in rigid else c[j] for j in range(model.n_joints)]
+            value = float(np.min(first_frequencies(_columns(cv, model.n_points),
                                                    model.mass_matrices(pi))))  # fmt: skip
-        out = [ConstraintEntry(self.kind, "first natural frequency of the arm (all joints)",
-                               value, fmin, ">=", "Hz", le=tuple(rows[k:]))]  # fmt: skip
+        label = (
+            "first natural frequency of the arm (joints 2-6, joint 1 the base held rigid)"
+            if rigid
+            else "first natural frequency of the arm (all joints)"
+        )
+        out = [ConstraintEntry(self.kind, label, value, fmin, ">=", "Hz",
+                               le=tuple(rows[k:]))]  # fmt: skip
         if fixed:
             cf = _columns([c[j] for j in fixed], model.n_points)
             Mf = model.mass0[:, list(fixed)][:, :, list(fixed)]

@@ -17,6 +17,7 @@ six-bar against the five-bar at equal moving mass (:func:`six_vs_five_equal_mass
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -65,6 +66,10 @@ MEASURES_METADATA: dict[str, dict[str, dict[str, str]]] = {
         "first_mode_energy_share": {"unit": "-", "label": "each joint's share of the first "
                                     "mode's strain energy (joints 1-6): which drives bind"},
         "first_mode_q_deg": {"unit": "deg", "label": "the configuration of the first mode (DH)"},
+        "requirement": {"unit": "-", "label": "the study's frequency bound and the all-mode "
+                        "verdict: modes, min_hz, design_bound_hz, all_modes_first_hz, "
+                        "all_modes_met, binding_joint, base_k1_nm_per_rad, "
+                        "base_k1_needed_nm_per_rad (docs/output.md)"},
     },
 }  # fmt: skip
 """What the keys of the two blocks are (``metadata.whole_arm``, ``metadata.stiffness``)."""
@@ -122,12 +127,13 @@ class _StiffnessCase:
             payload_com=self.com,
         )  # fmt: skip
 
-    def frequency(self) -> stf.FirstNaturalFrequency:
+    def frequency(self, springs: list[Any] | None = None) -> stf.FirstNaturalFrequency:
         """Every drive at its softest slope K1 (``drive_torque='zero'``): the model of the
-        optimiser's all-joint constraint (:mod:`design.arm_frequency` says why)."""
+        optimiser's all-joint constraint (:mod:`design.arm_frequency` says why).
+        ``springs``: other joint stiffnesses (``inf``: rigid) in place of the drives'."""
         return stf.first_natural_frequency(
-            self.arm, self.qs, self.springs, links=self.links, payload=self.payload,
-            payload_com=self.com, drive_torque="zero",
+            self.arm, self.qs, self.springs if springs is None else springs, links=self.links,
+            payload=self.payload, payload_com=self.com, drive_torque="zero",
         )  # fmt: skip
 
 
@@ -148,12 +154,72 @@ def stiffness_block(
     case = _case(setup, problem, params)
     sag = case.deflections().magnitudes.max()
     f = case.frequency()
-    return {
+    share = _energy_share(case, f)
+    out: dict[str, Any] = {
         "tip_deflection_mm": float(sag) * 1e3,
         "first_natural_frequency_hz": float(f.frequency),
         "payload_kg": case.payload,
-        "first_mode_energy_share": _energy_share(case, f),
+        "first_mode_energy_share": share,
         "first_mode_q_deg": [float(v) for v in np.degrees(f.q)],
+    }
+    c = setup.spec.constraints
+    if c.natural_frequency_min_hz is not None:
+        out["requirement"] = _requirement(
+            case, setup, float(c.natural_frequency_min_hz), c.natural_frequency_modes,
+            float(f.frequency), share,
+        )  # fmt: skip
+    return out
+
+
+MET_RTOL = 1e-6
+"""Relative tolerance of ``all_modes_met`` (the solver meets a bound to its tolerance)."""
+
+
+def _requirement(
+    case: _StiffnessCase, setup: StudySetup, fmin: float, modes: str, f_all: float,
+    share: list[float],
+) -> dict[str, Any]:  # fmt: skip
+    """The study's frequency bound beside the all-mode verdict (docs/output.md).
+
+    ``design_bound_hz``: the figure the optimiser's bound sees, computed here from the
+    designed arm (independently of :mod:`design.arm_frequency`): ``'all'`` the all-mode
+    figure, ``'without_base'`` joint 1 rigid, ``'joints_2_3'`` joints 1 and 4-6 rigid.
+    ``base_k1_needed_nm_per_rad`` (None when the bound is met): the joint-1 drive
+    stiffness at which the all-mode first mode reaches ``min_hz`` by Rayleigh's quotient
+    with its mode shape held, ``w^2 = v^T K v / v^T M v``: scaling joint 1's stiffness by
+    ``a`` scales its share ``s1`` of the strain energy, so ``a = ((min_hz / f_all)^2 -
+    (1 - s1)) / s1`` and the figure is ``a K1`` (``K1 (min_hz / f_all)^2`` when the base
+    carries all the energy; joint 1 carries no link, so its drive is its spring). It is
+    what the base mode needs; with the design unchanged the exact root is far higher
+    when the other modes sit on the bound (freeing joint 1 lowers every frequency,
+    Rayleigh's theorem of constraint, so a finite base stiffness pulls a mode at the
+    bound below it), so a designer takes that drive and designs again with ``modes: all``.
+    """
+    inf = math.inf
+    if modes == "all":
+        bound = f_all
+    elif modes == "without_base":
+        bound = float(case.frequency([inf, *case.springs[1:]]).frequency)
+    else:
+        keep = {1, 2}
+        bound = float(
+            case.frequency([s if j in keep else inf for j, s in enumerate(case.springs)]).frequency
+        )
+    k1 = float(setup.hardware[0].drive.stiffness(0.0))
+    met = f_all >= fmin * (1.0 - MET_RTOL)
+    s1 = float(share[0])
+    needed = None
+    if not met and s1 > 0.0:
+        needed = k1 * ((fmin / f_all) ** 2 - (1.0 - s1)) / s1
+    return {
+        "modes": modes,
+        "min_hz": fmin,
+        "design_bound_hz": bound,
+        "all_modes_first_hz": f_all,
+        "all_modes_met": bool(met),
+        "binding_joint": int(np.argmax(share)) + 1,
+        "base_k1_nm_per_rad": k1,
+        "base_k1_needed_nm_per_rad": needed,
     }
 
 

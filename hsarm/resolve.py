@@ -318,7 +318,9 @@ def build_problem(
             k = tuple(float(hardware[j].drive.stiffness(0.0)) for j in (1, 2))
             cons.append(NaturalFrequencyLimit(c.natural_frequency_min_hz, k, "joints_2_3"))
         else:
-            cons.append(NaturalFrequencyLimit(c.natural_frequency_min_hz))
+            cons.append(
+                NaturalFrequencyLimit(c.natural_frequency_min_hz, modes=c.natural_frequency_modes)
+            )
     if c.forearm_com_min_m is not None:
         cons.append(ForearmComForward(c.forearm_com_min_m))
     if c.parallelogram_closure and mechanism.closures:
@@ -371,7 +373,7 @@ def build_problem(
         whole_arm=whole_arm_of(spec, mechanism, arm) if uses_whole_arm(spec) and arm else None,
         members=tuple(members),
     )
-    if any(isinstance(x, NaturalFrequencyLimit) and x.modes == "all" for x in cons):
+    if any(isinstance(x, NaturalFrequencyLimit) and x.modes != "joints_2_3" for x in cons):
         if arm is None:
             raise ModelError("natural_frequency: the all-joint constraint needs the study's arm")
         problem = problem.replace(arm_frequency=arm_frequency_of(spec, problem, arm, hardware))

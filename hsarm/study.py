@@ -300,12 +300,14 @@ class ConstraintsSpec(_Model):
         "their softest slope K1 in series with the member links; the modes of "
         "natural_frequency_modes)",
     )
-    natural_frequency_modes: Literal["all", "joints_2_3"] = Field(
+    natural_frequency_modes: Literal["all", "without_base", "joints_2_3"] = Field(
         default="all",
         description="which modes natural_frequency_min_hz bounds: 'all' (every joint "
         "flexible, the whole arm with the largest payload: the summary's "
-        "first_natural_frequency_hz) or 'joints_2_3' (the joints 2-3 drive alone, base "
-        "and wrist locked)",
+        "first_natural_frequency_hz), 'without_base' (the same with joint 1, the base, "
+        "held rigid: its mode is set by the turret and the base drive, not by the design "
+        "variables; the summary's stiffness.requirement still gives the all-mode verdict) "
+        "or 'joints_2_3' (the joints 2-3 drive alone, base and wrist locked)",
     )
     decoupling_view: Literal["source", "whole_arm"] = Field(
         default="source",

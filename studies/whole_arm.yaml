@@ -165,6 +165,7 @@ constraints:
   decoupling_view: whole_arm
   decoupling_tolerance: 0.1
   natural_frequency_min_hz: 25.0
+  natural_frequency_modes: without_base
   parallelogram_closure: true
   reach: {radius_min_m: 0.125, radius_max_m: 0.666}
 
