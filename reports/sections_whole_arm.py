@@ -85,8 +85,10 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
             "rigid. The constraint's frequency is the optimiser's (mechanisms.<name>."
             "constraints.natural_frequency): with the study's natural_frequency_modes 'all' "
             "(the default) the same figure, computed from the design variables "
-            "(design.arm_frequency); with 'joints_2_3' the joints 2-3 drive alone (base and "
-            "wrist locked), which misses the base and wrist modes. The joints of the first "
+            "(design.arm_frequency); with 'without_base' the same model with joint 1 (the "
+            "base) rigid, which misses the base mode; with 'joints_2_3' the joints 2-3 drive "
+            "alone (base and wrist locked), which misses the base and wrist modes (the "
+            "requirement table below gives the all-mode verdict). The joints of the first "
             "mode: the two largest shares of its strain energy (stiffness.first_mode_energy_share), "
             "the drives whose compliance sets it. Left out: the reflected rotor inertia (the "
             "servo-held rotor is beyond the spring), out-of-plane bending and torsion of the "
@@ -94,6 +96,7 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
             "(success false) is shown at the solver's last point.",
         )
     )
+    _requirement(doc, sec, out)
     _breakdown(doc, sec, out)
     _equal_mass(doc, sec, s)
     cost = (s.get("findings") or {}).get("whole_arm_decoupling_cost")
@@ -122,6 +125,73 @@ def whole_arm_section(doc: Doc, out: OutputFolder) -> None:
             )
         )
     _fronts(doc, sec, out)
+
+
+_MODES = {
+    "all": "every joint flexible (the all-mode figure itself)",
+    "without_base": "joints 2-6 flexible, joint 1 (the base) held rigid: the design bound "
+    "excludes the base mode",
+    "joints_2_3": "the joints 2-3 drive alone (base and wrist locked): the design bound "
+    "excludes the base and wrist modes",
+}
+
+
+def _requirement(doc: Doc, sec: Any, out: OutputFolder) -> None:
+    """The study's frequency bound beside the all-mode verdict (stiffness.requirement)."""
+    rows: list[list[Any]] = []
+    modes = set()
+    for m in mechanism_order(out):
+        st = (out.summary["mechanisms"][m].get("stiffness") or {})
+        r = st.get("requirement")
+        if not isinstance(r, Mapping):
+            continue
+        modes.add(r.get("modes"))
+        rows.append([
+            m, r.get("modes"), r.get("min_hz"), r.get("design_bound_hz"),
+            r.get("all_modes_first_hz"), "yes" if r.get("all_modes_met") else "no",
+            r.get("binding_joint"), r.get("base_k1_nm_per_rad"),
+            r.get("base_k1_needed_nm_per_rad"),
+        ])  # fmt: skip
+    if not rows:
+        return
+    how = "; ".join(f"'{k}': {_MODES[k]}" for k in sorted(modes) if k in _MODES)
+    missed = [r for r in rows if r[5] == "no"]
+    verdict = (
+        f"The all-mode first frequency misses {rows[0][2]:g} Hz for "
+        + ", ".join(f"{r[0]} ({fmt(r[4])} Hz, binding joint {r[6]})" for r in missed)
+        + ": these designs meet the study's bound only because it leaves those modes out."
+        if missed
+        else "Every design meets the bound on all modes."
+    )
+    sec.add(
+        doc.table(
+            [
+                ("mechanism", None),
+                ("modes bounded", None),
+                ("bound", "Hz"),
+                ("design-bound frequency", "Hz"),
+                ("all-mode first frequency", "Hz"),
+                ("all modes met", None),
+                ("binding joint", None),
+                ("base drive K1", "N m/rad"),
+                ("base K1 needed", "N m/rad"),
+            ],
+            rows,
+            f"The natural-frequency requirement (summary.json mechanisms.<name>.stiffness."
+            f"requirement): the study's constraints.natural_frequency_modes ({how}). "
+            f"{verdict} The design-bound frequency is the bounded modes' first frequency of "
+            "the designed arm (hsarm_core.stiffness.first_natural_frequency, the excluded "
+            "joints rigid); the all-mode one is the first natural frequency column above "
+            "(every joint flexible), the binding joint the one with the largest share of its "
+            "strain energy. The base K1 needed is the joint-1 drive stiffness at which that "
+            "mode reaches the bound by Rayleigh's quotient with its shape held, K1 ((f_min / "
+            "f_all)^2 - (1 - s1)) / s1, s1 the base's energy share (K1 (f_min / f_all)^2 when "
+            "the base carries the mode): what the base mode needs. Left out: with the design "
+            "unchanged the exact figure is higher, since freeing joint 1 lowers every "
+            "frequency and the other modes sit on the bound, so that drive needs a new design "
+            "with modes 'all'.",
+        )
+    )
 
 
 def _breakdown(doc: Doc, sec: Any, out: OutputFolder) -> None:

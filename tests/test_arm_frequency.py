@@ -26,10 +26,11 @@ from hsarm_core.errors import ModelError
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _study(tmp_path_factory, extra: str = "") -> object:
+def _study(tmp_path_factory, modes: str = "all") -> object:
     text = (ROOT / "studies" / "whole_arm.yaml").read_text().replace("n: 13}", "n: 4}")
     text = re.sub(r"n_payloads: \d+", "n_payloads: 2", text)
-    text = text.replace("natural_frequency_min_hz: 25.0", "natural_frequency_min_hz: 25.0" + extra)
+    assert "natural_frequency_modes: without_base" in text
+    text = text.replace("modes: without_base", f"modes: {modes}")
     d = tmp_path_factory.mktemp("armfreq")
     (d / "whole_arm.yaml").write_text(text)
     return prepare_study(d / "whole_arm.yaml")
@@ -112,6 +113,53 @@ def test_constraint_value_is_the_summary_figure(setup, name, rng):
         assert fixed == pytest.approx(fw, rel=1e-9) and fixed >= f
 
 
+@pytest.fixture(scope="module")
+def base_setup(tmp_path_factory):
+    return _study(tmp_path_factory, "without_base")
+
+
+@pytest.mark.parametrize("name", ["two_link", "six_bar"])
+def test_without_base_is_the_eigen_solve_with_joint_1_locked(base_setup, name, rng):
+    """``modes: without_base`` (the bundled study's): the same model with joint 1 rigid. Its
+    value is the lowest eigenvalue of ``K v = w^2 M v`` on joints 2-6 (scipy, per sample:
+    M from ``hsarm_core``'s CRBA of the designed arm, K the drives at K1 in series with the
+    links), the summary's ``requirement.design_bound_hz``, and not below the all-joint figure
+    (freeing a joint lowers every frequency); its rows agree with its verdict."""
+    import scipy.linalg
+
+    from design.link_members import member_springs
+
+    pb = base_setup.problems[name]
+    con = _constraint(pb)
+    assert con.modes == "without_base" and con.rigid_joints == (0,)
+    assert pb.arm_frequency is not None
+    k1 = [h.drive.stiffness_k1 for h in base_setup.hardware]
+    x = _point(pb, rng)
+    p = {k: float(v) for k, v in pb.parameters(x).items()}
+    c = pb.evaluate(x)["constraints"]["natural_frequency"]
+    arm = designed_arm(base_setup.arm, pb, p)
+    q = pb.arm_frequency.q
+    links, _ = member_springs(pb.mechanism, pb.members, p)
+    M = mass_matrix(arm.with_payload(1.0), q, coordinates="actuator", include_drive_inertia=False)
+    f = []
+    for i, qi in enumerate(q):
+        k = stf.natural_frequencies(arm, qi, k1, links=links, payload=1.0, drive_torque="zero")
+        w2 = scipy.linalg.eigh(np.diag(k.stiffness[1:]), M[i][1:, 1:], eigvals_only=True)
+        f.append(np.sqrt(w2[0]) / (2 * np.pi))
+    assert c["value"] == pytest.approx(min(f), rel=1e-9, abs=0)
+    st = stiffness_block(base_setup, pb, p)
+    r = st["requirement"]
+    assert r["modes"] == "without_base" and r["min_hz"] == 25.0
+    assert r["design_bound_hz"] == pytest.approx(c["value"], rel=1e-9, abs=0)
+    assert r["all_modes_first_hz"] == st["first_natural_frequency_hz"] <= c["value"]
+    assert r["all_modes_met"] == (r["all_modes_first_hz"] >= 25.0 * (1 - 1e-6))
+    ev = pb.evaluation(pb.parameters(x))
+    for fmin in (0.95 * c["value"], 1.05 * c["value"]):
+        (entry, _) = NaturalFrequencyLimit(fmin, modes="without_base").entries(ev)
+        assert len(entry.le) == 2  # joints 2 and 3 (the wrist checked once, joint 1 rigid)
+        assert (max(float(np.max(t)) for t in entry.le) <= 0) == (c["value"] >= fmin)
+
+
 def test_the_largest_payload_is_the_worst(setup):
     """Mass adds a positive semidefinite term: the frequency falls with the payload."""
     pb = setup.problems["five_bar"]
@@ -155,7 +203,7 @@ def test_constraint_rows_have_exact_derivatives(setup, name):
 
 
 def test_joints_2_3_modes_stay_a_study_option(tmp_path_factory):
-    s = _study(tmp_path_factory, "\n  natural_frequency_modes: joints_2_3")
+    s = _study(tmp_path_factory, "joints_2_3")
     con = _constraint(s.problems["five_bar"])
     assert con.modes == "joints_2_3" and len(con.stiffness_nm_per_rad) == 2
     assert s.problems["five_bar"].arm_frequency is None

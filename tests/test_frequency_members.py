@@ -29,9 +29,9 @@ ROOT = Path(__file__).resolve().parent.parent
 def setup(tmp_path_factory):
     text = (ROOT / "studies" / "whole_arm.yaml").read_text().replace("n: 13}", "n: 4}")
     text = re.sub(r"n_payloads: \d+", "n_payloads: 2", text)
+    assert "natural_frequency_modes: without_base" in text
     text = text.replace(
-        "natural_frequency_min_hz: 25.0",
-        "natural_frequency_min_hz: 25.0\n  natural_frequency_modes: joints_2_3",
+        "natural_frequency_modes: without_base", "natural_frequency_modes: joints_2_3"
     )
     d = tmp_path_factory.mktemp("freq")
     (d / "whole_arm.yaml").write_text(text)

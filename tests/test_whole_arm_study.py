@@ -1,13 +1,14 @@
 """studies/whole_arm.yaml, shrunk (five-bar only, 5 x 5 workspace, 2 starts, a 3-point
-front) with the joints 2-3 frequency bound (``natural_frequency_modes: joints_2_3``): it
-runs, its designs meet the whole-arm bounds, it reports what whole-arm decoupling costs, the
-tip deflection by source and the front with its reference designs.
+front) with the study's own frequency bound (``natural_frequency_modes: without_base``):
+it runs, its designs meet the whole-arm bounds, it reports what whole-arm decoupling costs,
+the tip deflection by source, the front with its reference designs and the all-mode verdict
+(``stiffness.requirement``).
 
-The bundled study's bound is on all six joints (the default), and no design within its
-bounds meets it: the base mode, with the catalogue's stiffest drive on joint 1, stays below
-25 Hz whatever the tubes (:func:`test_no_design_reaches_the_all_joint_bound`). Joints 2-3
-alone reach 25 Hz with the CSG-32-100 drives, not with the source's CSF-25-100
-(:func:`test_the_source_drives_cannot_reach_the_frequency_bound`)."""
+On all six joints no design within the study's bounds meets 25 Hz: the base mode, with
+the catalogue's stiffest drive on joint 1, stays below 25 Hz whatever the tubes
+(:func:`test_no_design_reaches_the_all_joint_bound`), which is why the study bounds the
+modes without the base. Joints 2-3 alone reach 25 Hz with the CSG-32-100 drives, not with
+the source's CSF-25-100 (:func:`test_the_source_drives_cannot_reach_the_frequency_bound`)."""
 
 import json
 import re
@@ -28,11 +29,7 @@ def small_whole_arm(tmp_path_factory):
     start, end = text.index("  six_bar:\n"), text.index("\nworkspace:")
     text = text[:start] + text[end:]
     text = text.replace("n: 13}", "n: 5}").replace("n_starts: 8", "n_starts: 2")
-    assert "natural_frequency_min_hz: 25.0" in text
-    text = text.replace(
-        "natural_frequency_min_hz: 25.0",
-        "natural_frequency_min_hz: 25.0\n  natural_frequency_modes: joints_2_3",
-    )
+    assert "natural_frequency_modes: without_base" in text
     text = re.sub(r"n_points: \d+", "n_points: 3", text)
     d = tmp_path_factory.mktemp("whole_arm")
     (d / "whole_arm.yaml").write_text(text)
@@ -53,6 +50,20 @@ def test_whole_arm_study_meets_its_bounds_and_reports_the_cost(small_whole_arm):
     assert five["whole_arm"]["decoupling_max"][-1] == pytest.approx(
         five["objectives"]["whole_arm_decoupling_max"], rel=1e-9
     )
+    # the bound leaves the base out; the summary says the all-mode figure misses it
+    r = five["stiffness"]["requirement"]
+    assert r["modes"] == "without_base" and r["min_hz"] == 25.0
+    assert r["design_bound_hz"] == pytest.approx(
+        five["constraints"]["natural_frequency"]["value"], rel=1e-9
+    )
+    assert r["all_modes_first_hz"] == five["stiffness"]["first_natural_frequency_hz"] < 25.0
+    assert r["all_modes_met"] is False and r["binding_joint"] == 1
+    assert five["stiffness"]["first_mode_energy_share"][0] > 0.99
+    # Rayleigh's quotient with the mode shape held: K1 scaled so the base's share reaches 25 Hz
+    s1 = five["stiffness"]["first_mode_energy_share"][0]
+    a = r["base_k1_needed_nm_per_rad"] / r["base_k1_nm_per_rad"]
+    assert (a * s1 + 1 - s1) * r["all_modes_first_hz"] ** 2 == pytest.approx(25.0**2, rel=1e-12)
+    assert s["selection"]["feasible"] is True
     assert {"outer_diameter_5", "wall_5", "mc5", "rc5"} <= set(five["parameters"])
     assert s["metadata"]["parameters"]["wall_5"] == {"quantity": "length", "unit": "m"}
     cost = s["findings"]["whole_arm_decoupling_cost"]
@@ -103,8 +114,7 @@ def test_the_source_drives_cannot_reach_the_frequency_bound(tmp_path):
     assert "harmonic_drive: hd_csg_32_100" in text
     text = text.replace("harmonic_drive: hd_csg_32_100", "harmonic_drive: hd_csf_25_100")
     text = text.replace(
-        "natural_frequency_min_hz: 25.0",
-        "natural_frequency_min_hz: 25.0\n  natural_frequency_modes: joints_2_3",
+        "natural_frequency_modes: without_base", "natural_frequency_modes: joints_2_3"
     )
     (tmp_path / "whole_arm.yaml").write_text(text)
     pb = prepare_study(tmp_path / "whole_arm.yaml").problems["five_bar"]
