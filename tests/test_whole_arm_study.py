@@ -88,6 +88,21 @@ def test_whole_arm_front_runs_from_no_decoupling_to_the_design(small_whole_arm):
     assert p["points"] == 3 and p["non_dominated"] >= 2
 
 
+def test_report_says_the_bound_leaves_the_base_out(small_whole_arm):
+    """The whole-arm section carries the all-mode verdict next to the design bound."""
+    import html
+    import re as _re
+
+    from reports import load_output, render_html
+
+    text, _ = render_html(load_output(small_whole_arm["_run_dir"]))
+    plain = html.unescape(_re.sub(r"<[^>]+>", " ", text))
+    r = small_whole_arm["mechanisms"]["five_bar"]["stiffness"]["requirement"]
+    assert "the design bound excludes the base mode" in plain
+    assert f"The all-mode first frequency misses 25 Hz for five_bar ({r['all_modes_first_hz']:.4g} Hz" in plain
+    assert "base K1 needed" in plain
+
+
 def test_stiffness_breakdown_table_adds_up(small_whole_arm, tmp_path_factory):
     import pandas as pd
 
