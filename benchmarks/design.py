@@ -19,10 +19,10 @@ tool, 3 payloads 0-1 kg, rotors; whole-arm motor-side inertia and moving mass, w
 decoupling <= 0.25) against today's lumped optimisation of the same problem (the drive
 links alone, exact decoupling); both cold (NLP built, SOCP seed included). Then the
 optimisations of ``studies/whole_arm.yaml`` itself, each mechanism (tube members with
-mounted parts, a counterweight, whole-arm decoupling <= 0.1, first natural frequency of all
-joints >= 25 Hz, which no design meets; 169 points, 3 payloads, 8 starts, cold), the same
-problem with the all-joint bound at 24 Hz (met: a speed workload) and with the joints 2-3
-bound at 25 Hz (the constraint before), each against the thesis study's lumped
+mounted parts, a counterweight, whole-arm decoupling <= 0.1, first natural frequency of
+joints 2-6 >= 25 Hz with the base rigid; 169 points, 3 payloads, 8 starts, cold), the same
+problem with the all-joint bound at 25 Hz (which no design meets), at 24 Hz (met: a speed
+workload) and with the joints 2-3 bound at 25 Hz, each against the thesis study's lumped
 optimisation of the same mechanism. Target: a whole-arm optimisation under 2 s.
 """
 
@@ -206,18 +206,20 @@ def whole_arm_case() -> None:
     print()
     study = prepare_study(_HERE.parent / "studies" / "whole_arm.yaml")
     opts = {"ipopt.max_iter": study.spec.solver.max_iter}
-    print("studies/whole_arm.yaml (members, counterweight, all-joint frequency bound) against the "
-          "thesis study's lumped problem of the same mechanism, 8 starts, cold, the study's "
-          f"max_iter {study.spec.solver.max_iter}, median of 3. 'study': the study's problem (no "
-          "design meets its 25 Hz: every start fails, the time of a failure); 'all 24 Hz': the "
-          "same problem with the all-joint bound at 24 Hz, which every mechanism meets (a speed "
+    print("studies/whole_arm.yaml (members, counterweight, frequency bound without the base) "
+          "against the thesis study's lumped problem of the same mechanism, 8 starts, cold, the "
+          f"study's max_iter {study.spec.solver.max_iter}, median of 3. 'study': the study's "
+          "problem (natural_frequency_modes: without_base, 25 Hz); 'all 25 Hz': the same with "
+          "every joint flexible (no design meets it: every start fails, the time of a "
+          "failure); 'all 24 Hz': every joint at 24 Hz, which every mechanism meets (a speed "
           "workload, not a design result); 'j23 25 Hz': the joints 2-3 bound at 25 Hz "
-          "(natural_frequency_modes: joints_2_3, the constraint before the all-joint one):")  # fmt: skip
+          "(natural_frequency_modes: joints_2_3):")  # fmt: skip
     for name, pb in study.problems.items():
         keep = tuple(c for c in pb.constraints if not isinstance(c, NaturalFrequencyLimit))
         k23 = tuple(float(study.hardware[j].drive.stiffness(0.0)) for j in (1, 2))
         variants = {
             "study": pb,
+            "all 25 Hz": pb.replace(constraints=(*keep, NaturalFrequencyLimit(25.0))),
             "all 24 Hz": pb.replace(constraints=(*keep, NaturalFrequencyLimit(24.0))),
             "j23 25 Hz": pb.replace(
                 constraints=(*keep, NaturalFrequencyLimit(25.0, k23, "joints_2_3")),

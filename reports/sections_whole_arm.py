@@ -141,7 +141,7 @@ def _requirement(doc: Doc, sec: Any, out: OutputFolder) -> None:
     rows: list[list[Any]] = []
     modes = set()
     for m in mechanism_order(out):
-        st = (out.summary["mechanisms"][m].get("stiffness") or {})
+        st = out.summary["mechanisms"][m].get("stiffness") or {}
         r = st.get("requirement")
         if not isinstance(r, Mapping):
             continue

@@ -99,7 +99,10 @@ def test_report_says_the_bound_leaves_the_base_out(small_whole_arm):
     plain = html.unescape(_re.sub(r"<[^>]+>", " ", text))
     r = small_whole_arm["mechanisms"]["five_bar"]["stiffness"]["requirement"]
     assert "the design bound excludes the base mode" in plain
-    assert f"The all-mode first frequency misses 25 Hz for five_bar ({r['all_modes_first_hz']:.4g} Hz" in plain
+    assert (
+        f"The all-mode first frequency misses 25 Hz for five_bar ({r['all_modes_first_hz']:.4g} Hz"
+        in plain
+    )
     assert "base K1 needed" in plain
 
 
