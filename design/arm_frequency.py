@@ -1,4 +1,4 @@
-"""The whole arm's first natural frequency, all six joints, for the optimiser.
+"""The whole arm's first natural frequency, all six joints (or joints 2-6), for the optimiser.
 
 The summary's figure (``mechanisms.<name>.stiffness.first_natural_frequency_hz``,
 ``hsarm.arm_measures.stiffness_block``) is :func:`hsarm_core.stiffness.first_natural_frequency`
@@ -42,6 +42,14 @@ they carry no link, so their pivots are numbers, checked once
 says so at once), and the design's rows are the pivots of the 3 x 3 Schur complement of
 joints 1-3: 3 N rows. The mass matrix is one constant sparse matrix-vector product
 ``Y pi`` and the factorisation elementwise over the N-columns, so the graph stays small.
+
+``natural_frequency_modes: without_base`` (``NaturalFrequencyLimit.rigid_joints``) uses this
+model unchanged with joint 1 held rigid: its row and column are left out of the
+factorisation (2 N design rows) and of the eigen-solve (compliance 0). The base's mode is
+set by the turret and the base drive; the drive links' design can only lower it (every
+mass adds ``m r^2`` about the base axis), so a study whose base drive caps the all-joint
+figure bounds the other modes and reports the all-joint one beside it
+(``stiffness.requirement``).
 
 Why the softest slope K1 (``drive_torque='zero'``) and the largest payload: the
 tangent slope at the static torque is piecewise constant in the torque (K1, K2, K3), so
