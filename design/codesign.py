@@ -66,7 +66,7 @@ import numpy as np
 
 from hsarm_core.arm import Arm
 from hsarm_core.dynamics import inverse_dynamics
-from hsarm_core.errors import HardwareLimitExceeded, ModelError
+from hsarm_core.errors import HardwareLimitExceeded, ModelError, SolverError
 from hsarm_core.hardware import HarmonicDrive, JointHardware
 from hsarm_core.motion.constraints import GridTerms, Linearisation
 from hsarm_core.motion.cycle import (
@@ -1572,6 +1572,132 @@ def _violation(c: Mapping[str, Any]) -> float:
 
 # --------------------------------------------------------------------------- gradient
 
+#: Rounds of the sequential convex programme of :func:`_optimal_program` (the rows'
+#: ``sqrt(x)`` terms made exact at the last solution). It stops when no ``x_i`` moved by
+#: more than ``PROGRAM_XTOL`` of the leg's largest ``x`` in the last round: the rows are
+#: then exact to second order in that move (the time to ~1e-8), the multipliers to first
+#: order (the gradient to ~1e-4 relative, well inside what SLSQP needs).
+PROGRAM_ROUNDS = 25
+PROGRAM_XTOL = 1e-4
+#: Relative step in ``x`` of the one-sided difference giving the exact rows' slope.
+TAYLOR_STEP = 1e-4
+#: Relative change of a row's slope that makes its Taylor form differ from its chord.
+TAYLOR_RTOL = 1e-6
+
+
+def _program(
+    ctx: CandidateContext,
+    leg: _Leg,
+    hw: tuple[JointHardware, ...],
+    x_ref: np.ndarray,
+    taylor: bool = False,
+) -> tuple[_LegTiming, np.ndarray]:
+    """The leg's rows for the convex program, every row's ``sqrt(x)`` term made exact at
+    ``x_ref`` (the motor-current rows' efficiency term and the voltage rows' back EMF).
+
+    ``taylor=False``: the envelope's own linearisation (:mod:`hsarm_core.motion.envelope`:
+    the tangent of ``sqrt`` where the term works against the limit, chords where it helps;
+    sound on ``[0, x_cap]``, exact at ``x_ref``), for the iterations. ``taylor=True``: the
+    first-order Taylor expansion of the exact rows at ``x_ref``, whose value and slope
+    there are the exact rows' (a chord's slope is not), so its KKT conditions at
+    ``x_ref`` are the exact program's. A row linearised at a point is exact at that
+    point, so the exact row value is ``E(x) = beta(x) x - fixed(x)`` with the rows
+    linearised at ``x``; its slope is the second-order one-sided difference
+    ``(3 E(x) - 4 E(x - h) + E(x - 2h)) / (2h)``, ``h = TAYLOR_STEP x`` (one-sided:
+    ``x_ref`` may sit on the speed cap, above which the rows clip their linearisation
+    point); rows without a ``sqrt`` term keep their slope.
+
+    Returns the program (its ``x``, ``u`` are ``x_ref`` and its ``u``) and, per segment
+    row, whether the Taylor form differs from the envelope's (all False without
+    ``taylor``).
+    """
+    _, cap = _leg_rows(ctx, leg, hw, None, None)
+
+    def rows_at(xr: np.ndarray) -> list[Any]:
+        return _leg_rows(ctx, leg, hw, Linearisation(xr, cap), None)[0]
+
+    rows = rows_at(x_ref)
+    changed = [np.zeros(r.beta.shape, dtype=bool) for r in rows]
+    if taylor:
+        h = TAYLOR_STEP * x_ref
+        x0, xa, xb = (x[:, None] for x in (x_ref, x_ref - h, x_ref - 2 * h))
+        pos = (h > 0)[:, None]
+        hh = np.where(pos, h[:, None], 1.0)
+        out = []
+        for k, (r0, ra, rb) in enumerate(zip(rows, rows_at(x_ref - h), rows_at(x_ref - 2 * h))):
+            e0 = r0.beta * x0 - r0.fixed
+            ea = ra.beta * xa - ra.fixed
+            eb = rb.beta * xb - rb.fixed
+            curved = pos & ((ra.beta != r0.beta) | (rb.beta != r0.beta))
+            slope = np.where(curved, (3 * e0 - 4 * ea + eb) / (2 * hh), r0.beta)
+            changed[k] = np.abs(slope - r0.beta) > TAYLOR_RTOL * np.abs(r0.beta)
+            out.append(dataclasses.replace(r0, beta=slope, fixed=slope * x0 - e0))
+        rows = out
+    alpha, beta, gamma, lim = _segment(rows, leg.delta)
+    ch = np.concatenate(changed, axis=1)
+    labels = sum((r.labels for r in rows), ())
+    u = np.diff(x_ref) / (2 * leg.delta)
+    sq = np.sqrt(np.maximum(x_ref, 0.0))
+    with np.errstate(divide="ignore"):
+        T = float(np.sum(2.0 * leg.delta / (sq[:-1] + sq[1:])))
+    prog = _LegTiming(x_ref, u, T, alpha, beta, gamma, lim, labels + labels)
+    # a segment's rows are its start point's and its end point's (:func:`_segment`)
+    return prog, np.concatenate([ch[:-1], ch[1:]], axis=1)
+
+
+def _optimal_program(
+    ctx: CandidateContext,
+    hw: tuple[JointHardware, ...],
+    x_start: Sequence[np.ndarray],
+) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray], float, int]:
+    """The discretised time-optimal program with its exact rows, and its multipliers.
+
+    The motor-current rows (the gear efficiency falling with the input speed,
+    ``eta = e0 - sigma |w|``, ``|w| ~ sqrt(x)``) and the voltage rows (back EMF) hold
+    ``sqrt(x)`` terms; the reachability pass (:func:`_time_leg`) linearises the first at
+    the speed cap and the second at its own profile, so its program is not the exact one
+    and its linearisation points move with every parameter (the speed cap with the
+    ratio). Here the rows are made exact at the convex program's own solution by a
+    sequential convex programme from ``x_start`` (each round :func:`_program` at the
+    last solution, solved by :func:`_multipliers`; the rows are conservative and exact
+    at their point, so every iterate is feasible and none is slower than the one
+    before), until no ``x_i`` moves by ``PROGRAM_XTOL``. Where a row whose multiplier is
+    not zero has its ``sqrt`` term as a chord (the term helps: the back EMF when
+    braking), the program is solved once more with the Taylor rows there
+    (:func:`_program` ``taylor=True``) for the exact program's multipliers; tangent rows
+    are their own Taylor form. Returns per leg ``(lambda, x, u)``, the move time and the
+    rounds taken.
+
+    Raises
+    ------
+    SolverError
+        The linearisation did not settle in ``PROGRAM_ROUNDS`` rounds.
+    """
+    x_refs = [np.asarray(x, dtype=float) for x in x_start]
+    legs = ctx.legs
+    rounds = 0
+    while True:
+        rounds += 1
+        progs = [_program(ctx, leg, hw, x)[0] for leg, x in zip(legs, x_refs)]
+        lam, xs, us, T = _multipliers(progs, ctx)
+        moved = max(
+            float(np.max(np.abs(a - b)) / max(float(np.max(b)), 1e-300)) for a, b in zip(xs, x_refs)
+        )
+        x_refs = xs
+        if moved <= PROGRAM_XTOL:
+            break
+        if rounds >= PROGRAM_ROUNDS:
+            raise SolverError(
+                f"the time-optimal program's linearisation did not settle in "
+                f"{PROGRAM_ROUNDS} rounds (last move {moved:.2e} of the largest x)"
+            )
+    exact = [_program(ctx, leg, hw, x, taylor=True) for leg, x in zip(legs, xs)]
+    top = max(float(np.max(lk)) for lk in lam)
+    if any(np.any(ch & (lk > 1e-9 * top)) for (_, ch), lk in zip(exact, lam)):
+        lam, xs, us, T = _multipliers([p for p, _ in exact], ctx)
+        rounds += 1
+    return lam, xs, us, T, rounds
+
 
 def _multipliers(
     timings: Sequence[_LegTiming], ctx: CandidateContext
@@ -1582,13 +1708,13 @@ def _multipliers(
     In ``x_1 .. x_{N-1}`` (``x_0 = x_N = 0``) it minimises the convex
     ``T(x) = sum 2 d_i / (sqrt x_i + sqrt x_{i+1})`` subject to the rows
     ``alpha (x_{i+1} - x_i) / (2 d_i) + beta x_i <= gamma``, linear in ``x`` (the rows of
-    the reachability solve, the voltage rows linearised at its solution). Solved by
-    cvxpy/Clarabel; ``lambda`` are the rows' dual values (KKT:
-    ``grad T + G^T lambda = 0``), shaped as the leg's rows. The reachability pass's greedy
-    profile is not always this program's optimum: where a row bounds ``x_i`` and
-    ``x_{i+1}`` from above together (a positive ``beta - alpha / (2 d)``), going as fast
-    as possible early can force a near-stop later; the convex program is the reference
-    the gradient is exact for.
+    ``timings``: :func:`_program`'s, their ``sqrt(x)`` terms linearised at ``x``, which
+    :func:`_optimal_program` makes the solution). Solved by cvxpy/Clarabel; ``lambda``
+    are the rows' dual values (KKT: ``grad T + G^T lambda = 0``), shaped as the leg's
+    rows. The reachability pass's greedy profile is not always this program's optimum:
+    where a row bounds ``x_i`` and ``x_{i+1}`` from above together (a positive
+    ``beta - alpha / (2 d)``), going as fast as possible early can force a near-stop
+    later; the convex program is the reference the gradient is exact for.
     """
     import cvxpy as cp
 
@@ -1646,11 +1772,19 @@ def cycle_time_gradient(
 ) -> tuple[float, np.ndarray]:
     """The move time of the cycle and its gradient by the envelope theorem.
 
-    With ``lambda`` the multipliers of the time-optimal program (:func:`_multipliers`),
+    With ``lambda`` the multipliers of the time-optimal program with its exact rows
+    (:func:`_optimal_program`: the motor-current rows' efficiency term and the voltage
+    rows' back EMF, both in ``sqrt(x)``, made exact at the program's own solution),
     ``dT/dtheta = sum lambda_r d g_r / d theta`` at the optimum, ``g_r = alpha u + beta x -
     gamma`` the rows. Only the rows' coefficients are differentiated (by central
     differences of the dynamics terms and the drive laws at fixed path samples, not the
-    time-optimal chain).
+    time-optimal chain), each perturbed row linearised at the optimum ``x`` itself, where
+    it is exact: the speed cap (which moves with the ratio), the friction and efficiency
+    bounds at that cap and the ``sqrt(x)`` coefficients all move with ``theta`` and are
+    differentiated; the linearisation point has no first-order effect (the tangent
+    touches the exact row there). The program is not the reachability pass's
+    (:func:`_time_leg` linearises the current rows at the speed cap): its time is at most
+    that one's.
 
     Parameters
     ----------
@@ -1667,7 +1801,15 @@ def cycle_time_gradient(
     Returns
     -------
     (T, grad)
-        ``T`` the move time of the legs by the convex program (:func:`_multipliers`) [s]; ``grad`` over ``(*variables, *ratios)``.
+        ``T`` the move time of the legs by the exact convex program
+        (:func:`_optimal_program`) [s]; ``grad`` over ``(*variables, *ratios)``.
+
+    Raises
+    ------
+    Unreachable
+        The convex program has no solution.
+    SolverError
+        Its linearisation did not settle in ``PROGRAM_ROUNDS`` rounds.
     """
     ctx = context
     ratios = tuple(float(o.gear_ratio) for o in options) if ratios is None else tuple(ratios)
@@ -1676,9 +1818,8 @@ def cycle_time_gradient(
         return [drive_at_ratio(ctx.catalog, o.harmonic_drive, r) for o, r in zip(options, rs)]
 
     hw = ctx.hardware(options, drives_at(ratios))
-    timings = [_time_leg(ctx, leg, hw) for leg in ctx.legs]
-    lam, xs, us, T = _multipliers(timings, ctx)
-    x_refs = [t.x for t in timings]
+    start = [_time_leg(ctx, leg, hw).x for leg in ctx.legs]
+    lam, xs, us, T, _ = _optimal_program(ctx, hw, start)
 
     def rows_g(
         hw_: tuple[JointHardware, ...], terms: Sequence[tuple[np.ndarray, ...]] | None
@@ -1686,7 +1827,9 @@ def cycle_time_gradient(
         out = []
         for k, leg in enumerate(ctx.legs):
             _, cap = _leg_rows(ctx, leg, hw_, None, None, None if terms is None else terms[k])
-            lin = Linearisation(x_refs[k], cap)
+            # exact at the optimum for every parameter value: the sqrt(x) terms' own
+            # linearisation point has no first-order effect there (a tangent touches)
+            lin = Linearisation(xs[k], cap)
             rows, _ = _leg_rows(ctx, leg, hw_, lin, None, None if terms is None else terms[k])
             alpha, beta, gamma, _ = _segment(rows, leg.delta)
             out.append(alpha * us[k][:, None] + beta * xs[k][:-1, None] - gamma)
