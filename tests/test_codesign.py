@@ -10,7 +10,9 @@ import itertools
 import json
 import math
 
+import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 from design import design_to_arm
 from design.codesign import (
@@ -18,6 +20,7 @@ from design.codesign import (
     CodesignSettings,
     CycleSpec,
     JointOption,
+    _Leg,  # the one-joint case's leg is built by hand
     codesign,
     cycle_time_gradient,
     drive_at_ratio,
@@ -28,6 +31,8 @@ from design.codesign import (
 )
 from hsarm_core.errors import ModelError
 from hsarm_core.hardware import load_catalog
+from hsarm_core.motion.envelope import drive_efficiency
+from hsarm_core.motion.path import PathSamples
 
 AMP = "kollmorgen_servostar_sr03000"
 GOLD = "kollmorgen_goldline_b_102_a_21"
@@ -165,13 +170,12 @@ def test_candidate_sustained_time_agrees_with_the_standard_cycle_peer(context):
     assert fast.sustained_cycle_time_s == pytest.approx(peer.sustained_cycle_time_s, rel=0.08)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known defect (issue 13): since the gear efficiency's speed law entered the "
-    "motor-current rows as sqrt(x) tangents at the reachability profile, the envelope-"
-    "theorem gradient in the ratio is off by about 25 % against finite differences",
-)
 def test_cycle_time_gradient_matches_finite_differences(context, five_bar, catalog, thesis_setup):
+    """The envelope theorem is exact for the discretised program at its optimum, so what
+    is left between the gradient and central differences of the same program's time is
+    the differences' O(h^2) truncation, the solver's tolerance and the linearisation's
+    stop (``PROGRAM_XTOL``: the multipliers to ~1e-4): 1e-3 relative. No active-set
+    change within +-h here (h from 0.5 to 0.005 gives the same difference to 1e-4)."""
     problem, params, _ = five_bar
     opts = [_opt(GOLD, "hd_csg_25_80"), _opt(GOLD, "hd_csg_25_100"), _opt(AM8131, "hd_csg_20_100")]
     ratios = [85.0, 100.0, 100.0]
@@ -197,6 +201,93 @@ def test_cycle_time_gradient_matches_finite_differences(context, five_bar, catal
             Ts.append(cycle_time_gradient(ctx, opts, ratios=ratios)[0])
         assert g[k] == pytest.approx((Ts[0] - Ts[1]) / (2 * step), rel=1e-3, abs=1e-7)
     assert T > 0
+
+
+def _one_joint_context(catalog, hardware, inertia, distance, n):
+    """One actuated joint turning a constant inertia [kg m^2] through ``distance`` [rad]
+    rest to rest (``phi = distance * s`` on ``n`` uniform grid points): the smallest case
+    of the engine, its leg built by hand (``CandidateContext.build`` needs an arm on the
+    standard cycle; the gradient reads only the legs, ``P`` and the hardware)."""
+    s = np.linspace(0.0, 1.0, n)
+    one, zero = np.ones((n, 1)), np.zeros((n, 1))
+    phi = distance * s[:, None]
+    path = PathSamples(
+        s, phi, distance * one, zero, phi, distance * one, zero, distance * one, zero
+    )
+    a = inertia * distance * one  # tau_act = inertia phi'' = inertia distance s''
+    leg = _Leg(s, np.diff(s), path, a, zero, zero, s, (a, zero, zero, distance * one, zero))
+    return CandidateContext(
+        arm=None, carried=None, cycle=CycleSpec(), catalog=catalog,
+        settings=CodesignSettings(joints=(0,)), base_hardware=(hardware,), legs=(leg,),
+        P=np.eye(1), P_inv=np.eye(1), hold_pick=np.zeros(1), hold_place=np.zeros(1),
+    )  # fmt: skip
+
+
+def _one_joint_closed_form(h, inertia, distance):
+    """The continuous rest-to-rest time of :func:`_one_joint_context` under the motor-
+    current limit alone, as the envelope states it (hsarm_core.motion.envelope
+    MotorTorqueLimit): driving ``J phi'' / (N eta) + f <= T``, braking
+    ``J |phi''| / (N eta) <= T`` (the friction at the speed cap, not counted as help),
+    ``eta = e0 - sigma N phi'`` the drive's efficiency law, ``J`` the inertia plus the
+    reflected ``N^2 J_rotor``. So ``phi'' = +-A (1 - beta phi')``, ``beta = sigma N / e0``:
+    the distance to speed ``v`` is ``(-beta v - ln(1 - beta v)) / (A beta^2)``, the time
+    ``-ln(1 - beta v) / (A beta)``; the switching speed closes the distance (brentq).
+    Returns the time, ``beta v`` at the peak and the peak over the speed cap."""
+    N, J, T = h.ratio, inertia + h.reflected_inertia, h.motor_torque_limit
+    w1 = h.drive.max_input_speed
+    e0, e1 = drive_efficiency((h,), np.array([[0.0], [w1]]))[:, 0]
+    sigma = (e0 - e1) / w1
+    w_cap = min(h.motor.max_speed, h.drive.max_input_speed)
+    f = float(h.drive.friction_torque(w_cap))
+    beta = sigma * N / e0
+    a_drive, a_brake = (T - f) * N * e0 / J, T * N * e0 / J
+
+    def dist(v, acc):
+        return (-beta * v - math.log1p(-beta * v)) / (acc * beta**2)
+
+    top = (1 - 1e-12) * min(1 / beta, w_cap / N)
+    v = brentq(lambda v: dist(v, a_drive) + dist(v, a_brake) - distance, 0.0, top)
+    t = -math.log1p(-beta * v) / beta * (1 / a_drive + 1 / a_brake)
+    return t, beta * v, v * N / w_cap
+
+
+def test_one_joint_gradient_with_the_efficiency_row_matches_the_closed_form(catalog, thesis_setup):
+    """One joint, only the motor-current row binding (its efficiency falling 28 % at the
+    peak speed, through the rows' sqrt(x) term; peak speed 78 % of the cap, no voltage
+    rows for this motor): the engine's time and ratio gradient against the closed form
+    and against central differences of its own time. The grid converges at first order
+    (0.25 % on the time, 3 % on the gradient at 201 points), so the engine's values at
+    201 and 401 points are Richardson-extrapolated: then within 0.1 % (time) and 1 %
+    (gradient, a difference of competing effects: more torque, more reflected inertia, a
+    faster-falling efficiency). The old gradient (duals of rows tangent at the speed cap,
+    differentiated at another point) was 42 % off its own differences here."""
+    inertia, distance, ratio = 0.5, 0.3, 90.0
+    opts = [_opt(GOLD, "hd_csg_25_80")]
+    values = {}
+    for n in (201, 401):
+        ctx = _one_joint_context(catalog, thesis_setup.hardware[0], inertia, distance, n)
+        T, g = cycle_time_gradient(ctx, opts, ratios=[ratio])
+        values[n] = (T, g[0])
+        if n == 201:
+            h = 0.05
+            up, _ = cycle_time_gradient(ctx, opts, ratios=[ratio + h])
+            dn, _ = cycle_time_gradient(ctx, opts, ratios=[ratio - h])
+            assert g[0] == pytest.approx((up - dn) / (2 * h), rel=1e-3)
+
+    def hw(r):
+        return ctx.hardware(opts, [drive_at_ratio(catalog, "hd_csg_25_80", r)])[0]
+
+    t_cf, fall, peak = _one_joint_closed_form(hw(ratio), inertia, distance)
+    assert fall > 0.2 and peak < 0.9  # the efficiency term matters; the speed rows idle
+    h = 0.05
+    g_cf = (
+        _one_joint_closed_form(hw(ratio + h), inertia, distance)[0]
+        - _one_joint_closed_form(hw(ratio - h), inertia, distance)[0]
+    ) / (2 * h)
+    t_r = 2 * values[401][0] - values[201][0]
+    g_r = 2 * values[401][1] - values[201][1]
+    assert t_r == pytest.approx(t_cf, rel=1e-3)
+    assert g_r == pytest.approx(g_cf, rel=1e-2)
 
 
 def test_codesign_summary_follows_the_contract(five_bar, catalog, thesis_setup):
