@@ -6,7 +6,8 @@ An executor maps a picklable function over argument tuples and returns the resul
 * ``local``: in this process, one task after another (the default);
 * ``processes[:N]``: a pool of N local worker processes (default: the CPU count);
 * ``dask-local[:N]``: a Dask ``LocalCluster`` of N single-threaded worker processes
-  started on loopback for this run;
+  started on loopback for this run (the workers keep glibc's own heap trimming: see
+  :class:`DaskExecutor`);
 * ``dask://HOST:PORT``: an existing Dask scheduler (``dask scheduler`` on a head node,
   ``dask worker tcp://HOST:PORT`` on every machine that joins; the workers need hsarm
   installed).
@@ -86,8 +87,23 @@ class ProcessExecutor(Executor):
             self._pool = None
 
 
+#: The Dask setting that :class:`DaskExecutor`'s local workers leave at glibc's default.
+_TRIM_KEY = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_"
+
+
 class DaskExecutor(Executor):
-    """Tasks on a Dask cluster: a LocalCluster started here, or a scheduler address."""
+    """Tasks on a Dask cluster: a LocalCluster started here, or a scheduler address.
+
+    A local cluster's workers are spawned without distributed's default
+    ``MALLOC_TRIM_THRESHOLD_=65536`` (its nanny's ``pre-spawn-environ``), unless the
+    variable is set in this process's environment: with it glibc hands freed heap back
+    to the system after every large array, and the co-design engine (many short-lived
+    arrays of the 1 ms traces) ran ~1.7x the CPU time of the same tasks in a process
+    pool (``benchmarks/codesign.py --sweep``). Workers started by ``dask worker`` for a
+    ``dask://`` scheduler take the variable from their shell (which overrides
+    distributed's default): ``MALLOC_TRIM_THRESHOLD_=134217728 dask worker ...`` (or
+    ``dask worker --no-nanny``) for the same speed.
+    """
 
     def __init__(self, address: str | None = None, workers: int = 2, connect_timeout: str = "10s"):
         try:
@@ -98,14 +114,18 @@ class DaskExecutor(Executor):
             ) from exc
         self._cluster = None
         if address is None:
-            self._cluster = LocalCluster(
-                n_workers=workers,
-                threads_per_worker=1,
-                processes=True,
-                host="127.0.0.1",
-                dashboard_address=None,
-                silence_logs=40,
-            )
+            import dask
+
+            # None drops the variable from what the nanny sets (the user's own wins)
+            with dask.config.set({_TRIM_KEY: os.environ.get("MALLOC_TRIM_THRESHOLD_")}):
+                self._cluster = LocalCluster(
+                    n_workers=workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    host="127.0.0.1",
+                    dashboard_address=None,
+                    silence_logs=40,
+                )
             self._client = Client(self._cluster)
             self.name = f"dask-local:{workers}"
         else:
