@@ -20,11 +20,13 @@ from design.codesign import (
     CodesignSettings,
     CycleSpec,
     JointOption,
-    _Leg,  # the one-joint case's leg is built by hand
+    _Leg,
+    chunked_map,  # the one-joint case's leg is built by hand
     codesign,
     cycle_time_gradient,
     drive_at_ratio,
     evaluate_candidate,
+    evaluate_chunk,
     joint_options,
     select_parts,
     verify_design,
@@ -288,6 +290,39 @@ def test_one_joint_gradient_with_the_efficiency_row_matches_the_closed_form(cata
     g_r = 2 * values[401][1] - values[201][1]
     assert t_r == pytest.approx(t_cf, rel=1e-3)
     assert g_r == pytest.approx(g_cf, rel=1e-2)
+
+
+def test_a_sweep_gives_identical_results_in_process_through_processes_and_dask(context):
+    """Issue 13's sweep target, small: 40 candidates (a seeded sample of the catalogue's
+    per-joint options: passing, failing on a check and unreachable ones) evaluated in
+    this process, through the process executor and through a Dask local cluster, in
+    uneven chunks: the same candidates in the same order with bit-identical results
+    (every float of each design's summary, its checks and parts, compared by its repr)."""
+    pytest.importorskip("dask.distributed")
+    from hsarm.executor import DaskExecutor, LocalExecutor, ProcessExecutor
+
+    opts = joint_options(context.catalog, context.settings)
+    rng = np.random.default_rng(13)
+    combos = [tuple(opts[i] for i in row) for row in rng.integers(0, len(opts), (40, 3))]
+    combos[::10] = [(_opt(GOLD, "hd_csg_25_100"),) * 3, (_opt(GOLD, "hd_csg_25_120"),) * 3] * 2
+
+    def fingerprint(designs):
+        return [json.dumps(d.summary(), sort_keys=True) for d in designs]
+
+    designs = [evaluate_candidate(context, c) for c in combos]
+    assert any(d.passed for d in designs) and not all(d.passed for d in designs)
+    assert any(math.isinf(d.cycle_time_s) for d in designs)  # an unreachable one too
+    serial = fingerprint(designs)
+    runs = {}
+    for name, ex in (
+        ("local", LocalExecutor()),
+        ("processes", ProcessExecutor(2)),
+        ("dask", DaskExecutor(workers=2)),
+    ):
+        with ex:
+            runs[name] = fingerprint(chunked_map(ex.map, evaluate_chunk, context, combos, 7))
+    for name, got in runs.items():
+        assert got == serial, name
 
 
 def test_codesign_summary_follows_the_contract(five_bar, catalog, thesis_setup):
