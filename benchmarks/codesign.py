@@ -1,7 +1,9 @@
 """Drive-train co-design (issue 13): one candidate, and a sweep through the executors.
 
     .venv/bin/python benchmarks/codesign.py [--repeats 7] [--sweep 10000] [--workers 2]
+        [--executor both|processes|dask] [--chunk C] [--seed 13] [--serial 50] [--rounds 1]
     .venv/bin/python benchmarks/codesign.py --sweep 0     # one candidate only
+    .venv/bin/python benchmarks/codesign.py --repeats 0 --sweep 300   # the sweep only
 
 The thesis five-bar at the study's initial (the source's) mechanism, the standard cycle
 [adept-cycle] (25/305/25 mm, 12.5 mm corners, 1 kg), the thesis hardware on joints 4-6,
@@ -14,15 +16,24 @@ joints 1-3 chosen from the bundled catalogue.
   :func:`design.codesign.verify_design` = ``hsarm_core.motion.standard_cycle`` (IK, path,
   dynamics and timing from scratch) + ``sustained_cycle`` + the same checks. Medians of
   ``--repeats`` runs over a few part sets, warm-up excluded. Target: under 20 ms.
-* **Sweep**: the first ``--sweep`` combinations of the catalogue's per-joint options (in
-  :func:`design.codesign.joint_options` order, joint 3 fastest) evaluated through
-  ``hsarm.executor.ProcessExecutor(workers)`` and ``DaskExecutor(workers)`` (a local
-  cluster), chunks of 100 candidates per task; wall time of each and whether the two
-  give identical results (every cycle time, sustained time and check verdict equal).
-  Target: 10,000 candidates under 10 minutes on 2 cores.
+* **Sweep**: ``--sweep`` candidates, a seeded uniform sample (``--seed``) of the
+  catalogue's per-joint options (:func:`design.codesign.joint_options`; joints 1-3 each
+  from every compatible motor x drive x amplifier, so passing, failing and unreachable
+  candidates mix as in a real search), evaluated by
+  :func:`design.codesign.chunked_map` of :func:`design.codesign.evaluate_chunk` through
+  ``hsarm.executor.ProcessExecutor(workers)`` and ``hsarm.executor.DaskExecutor(workers=
+  workers)`` (a local cluster of single-threaded worker processes), side by side in this
+  process (``--rounds`` times each, alternating, medians), ``--chunk`` candidates per task (default: about 8 tasks per worker, at most
+  100). Each executor is started and every worker warmed (one-candidate tasks, twice as
+  many as workers) before its clock starts; the start-up is printed apart. Printed per
+  executor: wall time, candidates/s, the time scaled to 10,000 candidates against the
+  target; then the ratio Dask / processes and whether the two gave bit-identical results
+  (the SHA-256 of each design's full summary: every float by its repr, the checks, the
+  parts, in candidate order), and whether every ``len/--serial``-th candidate evaluated
+  in this process gives the same. Target: 10,000 candidates under 10 minutes on 2 cores.
 
-The machine is shared: the numbers are medians in one process; no claim rests on an
-absolute time without its peer.
+The machine is shared: the numbers are medians or side-by-side runs in one process; no
+claim rests on an absolute time without its peer.
 """
 
 from __future__ import annotations
@@ -33,11 +44,15 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
-import itertools  # noqa: E402
+import hashlib  # noqa: E402
+import json  # noqa: E402
+import math  # noqa: E402
 import statistics  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
 
 # Run as a script, this file's folder would shadow the ``design`` package: drop it.
 _HERE = Path(__file__).resolve().parent
@@ -112,38 +127,95 @@ def one_candidate(ctx: CandidateContext, repeats: int) -> None:
     )
 
 
-def _fingerprint(designs) -> list[tuple]:
+def _fingerprint(designs) -> list[bytes]:
+    """Per design the SHA-256 of its full summary (floats by repr: bit-exact)."""
     return [
-        (d.cycle_time_s, d.sustained_cycle_time_s, tuple(c["passed"] for c in d.checks))
-        for d in designs
+        hashlib.sha256(json.dumps(d.summary(), sort_keys=True).encode()).digest() for d in designs
     ]
 
 
-def sweep(ctx: CandidateContext, n: int, workers: int) -> None:
+def _sample(ctx: CandidateContext, n: int, seed: int) -> list[tuple[JointOption, ...]]:
     opts = joint_options(ctx.catalog, ctx.settings)
-    combos = list(itertools.islice(itertools.product(opts, repeat=3), n))
-    print(f"sweep of {len(combos)} candidates ({len(opts)} options per joint), {workers} workers:")
-    results = {}
-    for name, make in (
-        ("processes", lambda: ProcessExecutor(workers)),
-        ("dask-local", lambda: DaskExecutor(workers=workers)),
-    ):
-        with make() as ex:
-            ex.map(evaluate_chunk, [ctx], [combos[:2]])  # start the workers
-            t = time.perf_counter()
-            out = chunked_map(ex.map, evaluate_chunk, ctx, combos, 100)
-            dt = time.perf_counter() - t
-        results[name] = _fingerprint(out)
-        passed = sum(d.passed for d in out)
-        scaled = dt * 10000 / max(len(combos), 1)
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(opts), size=(n, len(ctx.settings.joints)))
+    return [tuple(opts[i] for i in row) for row in idx]
+
+
+def _run(ctx, combos, workers, name, chunk):
+    """One executor's sweep: (wall [s], start-up [s], fingerprints, passes)."""
+    make = ProcessExecutor if name == "processes" else (lambda w: DaskExecutor(workers=w))
+    t0 = time.perf_counter()
+    with make(workers) as ex:
+        warm = [[combos[k % len(combos)]] for k in range(2 * workers)]
+        ex.map(evaluate_chunk, [ctx] * len(warm), warm)
+        start = time.perf_counter() - t0
+        t = time.perf_counter()
+        out = chunked_map(ex.map, evaluate_chunk, ctx, combos, chunk)
+        dt = time.perf_counter() - t
+    return dt, start, _fingerprint(out), sum(d.passed for d in out)
+
+
+def sweep(
+    ctx: CandidateContext,
+    n: int,
+    workers: int,
+    executors: list[str],
+    chunk: int | None,
+    seed: int,
+    serial: int,
+    rounds: int,
+) -> None:
+    combos = _sample(ctx, n, seed)
+    n_opts = len(joint_options(ctx.catalog, ctx.settings))
+    chunk = chunk or max(1, min(100, math.ceil(n / (8 * workers))))
+    print(
+        f"sweep of {n} candidates (seeded sample, seed {seed}; {n_opts} options per joint), "
+        f"{workers} workers, {chunk} candidates per task ({math.ceil(n / chunk)} tasks), "
+        f"{rounds} round(s), the executors alternating:"
+    )
+    walls: dict[str, list[float]] = {name: [] for name in executors}
+    starts: dict[str, list[float]] = {name: [] for name in executors}
+    prints: dict[str, list[list[bytes]]] = {name: [] for name in executors}
+    passes: dict[str, int] = {}
+    for r in range(rounds):
+        for name in executors if r % 2 == 0 else executors[::-1]:
+            dt, start, fp, passed = _run(ctx, combos, workers, name, chunk)
+            walls[name].append(dt)
+            starts[name].append(start)
+            prints[name].append(fp)
+            passes[name] = passed
+    med = {name: statistics.median(w) for name, w in walls.items()}
+    for name in executors:
+        dt = med[name]
+        scaled = dt * 10000 / n
         verdict = "met" if scaled < TARGET_SWEEP else "missed"
+        runs = ", ".join(f"{w:.1f}" for w in walls[name])
         print(
-            f"  {name:10s}: {dt:7.1f} s ({1e3 * dt / len(combos):.1f} ms per candidate; "
-            f"{scaled:.0f} s per 10,000, target < {TARGET_SWEEP:.0f} s: {verdict}); "
-            f"{passed} pass every check"
+            f"  {name:9s}: median {dt:7.1f} s ({runs}), {n / dt:6.1f} candidates/s "
+            f"({1e3 * dt / n:.1f} ms each; {scaled:.0f} s per 10,000, target < "
+            f"{TARGET_SWEEP:.0f} s: {verdict}); start-up and warm-up "
+            f"{statistics.median(starts[name]):.1f} s apart; {passes[name]} pass every check"
         )
-    same = results["processes"] == results["dask-local"]
-    print(f"  processes and Dask identical: {same}")
+    for name in executors:
+        same = all(fp == prints[name][0] for fp in prints[name])
+        print(f"  {name} the same in every round: {same}")
+    if len(executors) == 2:
+        a, b = (prints[name][0] for name in executors)
+        same = a == b
+        first = next((k for k, (x, y) in enumerate(zip(a, b)) if x != y), None)
+        print(f"  Dask / processes wall time (medians): {med['dask'] / med['processes']:.2f}")
+        print(
+            f"  processes and Dask bit-identical: {same}"
+            + ("" if same else f" (first difference at candidate {first})")
+        )
+    if serial > 0:
+        step = max(1, n // serial)
+        picks = list(range(0, n, step))
+        local = _fingerprint(evaluate_candidate(ctx, combos[k]) for k in picks)
+        for name in executors:
+            same = local == [prints[name][0][k] for k in picks]
+            print(f"  {name} equal to this process on every {step}th candidate "
+                  f"({len(picks)}): {same}")  # fmt: skip
 
 
 def main() -> None:
@@ -151,11 +223,25 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--sweep", type=int, default=10000)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--executor", choices=["both", "processes", "dask"], default="both")
+    ap.add_argument("--chunk", type=int, default=None, help="candidates per task")
+    ap.add_argument("--seed", type=int, default=13, help="of the sample of candidates")
+    ap.add_argument("--serial", type=int, default=50, help="candidates also run in process")
+    ap.add_argument("--rounds", type=int, default=1, help="sweeps per executor (medians)")
     args = ap.parse_args()
+    if min(args.sweep, args.repeats, args.serial) < 0 or min(args.workers, args.rounds) < 1:
+        ap.error("--sweep, --repeats, --serial must be >= 0; --workers, --rounds >= 1")
+    if args.chunk is not None and args.chunk < 1:
+        ap.error("--chunk must be >= 1")
     ctx = _context()
-    one_candidate(ctx, args.repeats)
+    if args.repeats > 0:
+        one_candidate(ctx, args.repeats)
     if args.sweep > 0:
-        sweep(ctx, args.sweep, args.workers)
+        executors = ["processes", "dask"] if args.executor == "both" else [args.executor]
+        sweep(
+            ctx, args.sweep, args.workers, executors, args.chunk, args.seed, args.serial,
+            args.rounds,
+        )  # fmt: skip
 
 
 if __name__ == "__main__":
