@@ -101,6 +101,7 @@ __all__ = [
     "evaluate_chunk",
     "joint_checks",
     "joint_options",
+    "least_slowdown",
     "select_parts",
     "sold_ratios",
     "verify_design",
@@ -119,6 +120,12 @@ SIZING_OBJECTIVE_SHORT = (
 )
 #: Relative slack under which a row counts as active for the multipliers.
 ACTIVE_TOL = 1e-6
+#: Relative tolerance of the least slow-down factor (:func:`least_slowdown`): the
+#: factor ``k`` returned passes, ``k (1 - SLOWDOWN_RTOL)`` is below the largest failing one.
+SLOWDOWN_RTOL = 1e-3
+#: The largest slow-down tried: a design that fails its cycle run this many times slower
+#: is reported failing (what fails then is not a matter of speed).
+SLOWDOWN_MAX = 8.0
 
 
 # --------------------------------------------------------------------------- data
@@ -259,6 +266,13 @@ class DrivetrainDesign:
     joints: tuple[int, ...] = ()
     method: str = "grid"
     speeds: tuple[Mapping[str, Any], ...] = ()
+    slowdown: float = 1.0
+    slowdown_forced_by: tuple[str, ...] = ()
+    slowed_cycle_time_s: float = math.nan
+
+    def __post_init__(self) -> None:
+        if math.isnan(self.slowed_cycle_time_s):
+            object.__setattr__(self, "slowed_cycle_time_s", self.cycle_time_s)
 
     @property
     def passed(self) -> bool:
@@ -287,6 +301,11 @@ class DrivetrainDesign:
             "checks": [_json_check(c) for c in self.checks],
             "timing": self.method,
             "speeds": [dict(v) for v in self.speeds],
+            "slowdown": f(self.slowdown),
+            "slowdown_forced_by": list(self.slowdown_forced_by),
+            "slowdown_rtol": SLOWDOWN_RTOL,
+            "slowed_cycle_time_s": f(self.slowed_cycle_time_s),
+            "dwell_s": f(self.sustained_cycle_time_s - self.slowed_cycle_time_s),
         }
 
 
@@ -345,7 +364,7 @@ class CodesignResult:
             t = d.sustained_cycle_time_s
             r["gain"] = (
                 float(self.codesign.sustained_cycle_time_s / t)
-                if math.isfinite(t) and math.isfinite(self.codesign.sustained_cycle_time_s)
+                if d.passed and self.codesign.passed
                 else None
             )
             refs[key] = r
@@ -1172,14 +1191,112 @@ def _unreachable_joint(
     return int(ctx.settings.joints[0]) + 1
 
 
+def least_slowdown(
+    run: Callable[[float], tuple[bool, Any]],
+    *,
+    rtol: float = SLOWDOWN_RTOL,
+    k_max: float = SLOWDOWN_MAX,
+) -> tuple[float, Any, Any]:
+    """The least time-scaling factor ``k >= 1`` at which a cycle passes its checks.
+
+    Running a path ``k`` times slower divides the joint speeds by ``k`` and the
+    accelerations by ``k^2``; with the engine's terms ``tau = a u + b x + c`` along the
+    path this is exact (``u -> u / k^2``, ``x -> x / k^2``: the inertial and velocity
+    torques fall as ``1 / k^2``, the gravity ``c`` stays). What a dwell at rest fixes
+    (RMS torque, winding rise, the amplifier's continuous current) ``run`` fixes itself
+    (the least dwell on top of the slowed cycle); what it does not (the drive's
+    speed-weighted average torque, peaks held by the plan only to the grid's tolerance)
+    needs ``k``.
+
+    Parameters
+    ----------
+    run : callable
+        ``run(k) -> (passed, result)``: the cycle slowed by ``k``, its least dwell and
+        checks.
+    rtol : float
+        Bisection tolerance: stops when ``hi - lo <= rtol hi``.
+    k_max : float
+        Largest factor tried (doubling from 1: 2, 4, ... up to it).
+
+    Returns
+    -------
+    (k, result, failing)
+        ``k = 1`` and ``failing = None`` if ``run(1)`` passes; else the least passing
+        ``k`` found by bisection between the largest failing and the smallest passing
+        factor, its result and the result at that largest failing factor (what forced
+        the slow-down). ``k = inf`` (``result`` = ``run(1)``'s, ``failing`` =
+        ``run(k_max)``'s) if even ``k_max`` fails. Assumes passing is monotone in ``k``
+        on the bracket (true of every ``1 / k^2`` term without gravity; with gravity the
+        result is the least passing factor the bisection brackets).
+    """
+    ok, first = run(1.0)
+    if ok:
+        return 1.0, first, None
+    lo, lo_res = 1.0, first
+    hi, hi_res = math.inf, None
+    k = 1.0
+    while k < k_max:
+        k = min(2.0 * k, k_max)
+        ok, res = run(k)
+        if ok:
+            hi, hi_res = k, res
+            break
+        lo, lo_res = k, res
+    if not math.isfinite(hi):
+        return math.inf, first, lo_res
+    while hi - lo > rtol * hi:
+        mid = 0.5 * (lo + hi)
+        ok, res = run(mid)
+        if ok:
+            hi, hi_res = mid, res
+        else:
+            lo, lo_res = mid, res
+    return hi, hi_res, lo_res
+
+
+def _hold_too_much(h: JointHardware, hold: float, allowed: float) -> bool:
+    """Holding ``hold`` (motor side) at rest alone breaks the motor's continuous torque,
+    the amplifier's continuous current or the winding's allowed rise: no dwell and no
+    slow-down sustains a cycle that ends there."""
+    m = h.motor
+    return (
+        abs(hold) > m.continuous_torque
+        or abs(float(m.current(hold))) > h.amplifier.continuous_current
+        or m.thermal_resistance * float(m.copper_loss(hold)) > allowed
+    )
+
+
+def _slowable(checks: Sequence[Mapping[str, Any]], holding_fails: bool) -> bool:
+    """Whether slowing the cycle can make it pass: not if the amplifier does not suit
+    the motor or holding the pick point alone is too much."""
+    if holding_fails:
+        return False
+    return not any(c["name"] == "amplifier_suits_motor" and not c["passed"] for c in checks)
+
+
+def _slowed_timing(t: _LegTiming, k: float) -> _LegTiming:
+    """A leg's grid timing run ``k`` times slower (``x / k^2``, ``u / k^2``)."""
+    return dataclasses.replace(t, x=t.x / k**2, u=t.u / k**2, duration=t.duration * k)
+
+
+def _forced_by(checks: Sequence[Mapping[str, Any]]) -> tuple[str, ...]:
+    return tuple(f"{c['name']} j{c['joint']}" for c in checks if not c["passed"])
+
+
 def evaluate_candidate(
     context: CandidateContext,
     options: Sequence[JointOption],
     parameters: Mapping[str, float] | None = None,
     *,
     drives: Sequence[HarmonicDrive] | None = None,
+    slowdown: float | None = None,
 ) -> DrivetrainDesign:
     """One candidate: the time-optimal cycle on the grid, its sustained period, the checks.
+
+    A cycle that fails a check is slowed, as an engineer running it would: time-scaled
+    by the least factor ``k >= 1`` at which it passes (:func:`least_slowdown`, bisection
+    to ``SLOWDOWN_RTOL``), the least dwell on top of the slowed cycle; sustained
+    ``= k T_moves + dwells + least dwell``. A design passing at ``k = 1`` is unchanged.
 
     Parameters
     ----------
@@ -1190,10 +1307,15 @@ def evaluate_candidate(
         Reported with the design (default: the context's).
     drives : sequence of HarmonicDrive, optional
         Drives at continuous ratios (:func:`drive_at_ratio`) in place of the options'.
+    slowdown : float, optional
+        Evaluate at this slow-down factor instead of the least passing one.
 
     Returns
     -------
     DrivetrainDesign
+        ``slowdown`` the factor (``inf``: none up to ``SLOWDOWN_MAX`` passes; the design
+        is then reported with the time-optimal cycle's failures),
+        ``slowdown_forced_by`` the checks failing at the largest failing factor.
         ``sustained_cycle_time_s = inf`` and a failed check naming the joint when the
         path cannot be traversed or no dwell makes the cycle sustainable.
     """
@@ -1217,18 +1339,42 @@ def evaluate_candidate(
             "the joint's limits admit no motion on the cycle's path",
         )
     dt = TRACE_PERIOD
-    tr = _trace(ctx, timings, hw, dt)
-    T = tr.duration
-    dwell = 0.0
-    limiting: list[str] = []
-    for j, h in enumerate(hw):
-        dj = _least_dwell(
-            h, tr.tau_m[:, j], tr.hold[j], dt, _allowed_rise(h.motor, ctx.cycle.ambient_c)
+    allowed = [_allowed_rise(h.motor, ctx.cycle.ambient_c) for h in hw]
+
+    def run(k: float) -> tuple[bool, tuple[Any, ...]]:
+        # the cycle k times slower (the dwells of the cycle itself kept), its least
+        # dwell at the pick point and the checks
+        tr = _trace(ctx, timings if k == 1.0 else [_slowed_timing(t, k) for t in timings], hw, dt)
+        dwell = 0.0
+        limiting: list[str] = []
+        for j, h in enumerate(hw):
+            dj = _least_dwell(h, tr.tau_m[:, j], tr.hold[j], dt, allowed[j])
+            if dj > dwell + 1e-12:
+                dwell, limiting = dj, [f"sustained j{j + 1}"]
+        checks = _checks(ctx, tr, hw, dwell, dt)
+        ok = math.isfinite(dwell) and all(c["passed"] for c in checks)
+        return ok, (tr, dwell, limiting, checks)
+
+    if slowdown is not None:
+        k, (tr, dwell, limiting, checks), forced = float(slowdown), run(float(slowdown))[1], None
+    else:
+        ok, first = run(1.0)
+        k, res, forced = 1.0, first, None
+        holding = any(
+            _hold_too_much(h, float(first[0].hold[j]), allowed[j]) for j, h in enumerate(hw)
         )
-        if dj > dwell + 1e-12:
-            dwell, limiting = dj, [f"sustained j{j + 1}"]
-    sustained = T + dwell if math.isfinite(dwell) else math.inf
-    checks = _checks(ctx, tr, hw, dwell, dt)
+        if not ok and _slowable(first[3], holding):
+            k, res, forced = least_slowdown(lambda k: (True, first) if k == 1.0 else run(k))
+            if not math.isfinite(k):
+                # no slow-down passes: report the time-optimal cycle's failures
+                res = first
+        tr, dwell, limiting, checks = res
+    if k == 1.0 or not math.isfinite(k):
+        T = T_slow = tr.duration  # the time-optimal cycle's trace
+    else:
+        moves = sum(t.duration for t in timings)
+        T, T_slow = tr.duration - (k - 1.0) * moves, tr.duration  # the dwells are not slowed
+    sustained = T_slow + dwell if math.isfinite(dwell) else math.inf
     failed = [f"{c['name']} j{c['joint']}" for c in checks if not c["passed"]]
     active = _active_share(timings)
     peak = tuple(float(np.max(np.abs(tr.qd[:, j]))) * 180 / math.pi for j in range(len(hw)))
@@ -1242,6 +1388,9 @@ def evaluate_candidate(
         checks=tuple(checks),
         limiting=tuple(failed or limiting or active),
         joints=tuple(ctx.settings.joints),
+        slowdown=k,
+        slowdown_forced_by=_forced_by(forced[3]) if forced is not None else (),
+        slowed_cycle_time_s=T_slow,
     )
 
 
@@ -1941,11 +2090,15 @@ def verify_design(
     options: Sequence[JointOption],
     *,
     n_grid: int | None = None,
+    slowdown: float | None = None,
 ) -> DrivetrainDesign:
     """A candidate re-timed by the project's peer: :func:`hsarm_core.motion.standard_cycle`
     (the limits checked at 20 points per segment and tightened) and
     :func:`hsarm_core.motion.sustained_cycle`; the checks strict (no grid tolerance) on
-    its trajectory sampled every 1 ms, the sustained dwell at the pick point."""
+    its trajectory sampled every 1 ms, the sustained dwell at the pick point. A cycle
+    that fails is slowed by the least factor that passes, as in
+    :func:`evaluate_candidate` (each leg's trajectory retimed, the dwells kept);
+    ``slowdown`` fixes the factor instead."""
     from hsarm_core.dynamics import joint_to_actuator
     from hsarm_core.hardware import apply_hardware
 
@@ -1962,30 +2115,55 @@ def verify_design(
         return _failed_design(
             ctx, options, "path_unreachable", _unreachable_joint(ctx, hw, None), str(exc)
         )
-    try:
-        sus = sustained_cycle(
-            timing.arm, timing.trajectory, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c
-        )
-        dwell, limiting = sus.dwell, list(sus.limiting)
-    except HardwareLimitExceeded as exc:
-        thermal_cycle(timing.arm, timing.trajectory, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c)
-        dwell, limiting = math.inf, [str(exc)]
-    traj = timing.trajectory
-    steps = max(1, math.ceil(traj.duration / TRACE_PERIOD - 1e-9))
-    q, qd, qdd = traj.evaluate(TRACE_PERIOD * np.arange(steps))
     arm_hw = apply_hardware(timing.arm, hw)
-    act = inverse_dynamics(arm_hw, q, qd, qdd, coordinates="actuator")
     zero = joint_to_actuator(timing.arm, np.zeros(timing.arm.n_joints))
-    phid = joint_to_actuator(timing.arm, qd) - zero
-    phidd = joint_to_actuator(timing.arm, qdd) - zero
-    tr = _motor_trace(ctx, hw, act, phid, phidd, traj.duration)
-    checks = _checks(ctx, tr, hw, dwell, TRACE_PERIOD, tol=0.0)
+
+    def run(k: float) -> tuple[bool, tuple[Any, ...]]:
+        # the cycle k times slower (each leg retimed, the dwells kept), its least dwell
+        # (sustained_cycle) and the strict checks on its trajectory every 1 ms
+        traj = _slowed_trajectory(timing, k)
+        try:
+            sus = sustained_cycle(timing.arm, traj, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c)
+            dwell, limiting = sus.dwell, list(sus.limiting)
+        except HardwareLimitExceeded as exc:
+            thermal_cycle(timing.arm, traj, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c)
+            dwell, limiting = math.inf, [str(exc)]
+        steps = max(1, math.ceil(traj.duration / TRACE_PERIOD - 1e-9))
+        q, qd, qdd = traj.evaluate(TRACE_PERIOD * np.arange(steps))
+        act = inverse_dynamics(arm_hw, q, qd, qdd, coordinates="actuator")
+        phid = joint_to_actuator(timing.arm, qd) - zero
+        phidd = joint_to_actuator(timing.arm, qdd) - zero
+        tr = _motor_trace(ctx, hw, act, phid, phidd, traj.duration)
+        checks = _checks(ctx, tr, hw, dwell, TRACE_PERIOD, tol=0.0)
+        ok = math.isfinite(dwell) and all(c["passed"] for c in checks)
+        return ok, (traj.duration, dwell, limiting, checks, phid)
+
+    allowed = [_allowed_rise(h.motor, spec.ambient_c) for h in hw]
+    if slowdown is not None:
+        k, forced = float(slowdown), None
+        res = run(k)[1]
+    else:
+        ok, first = run(1.0)
+        k, res, forced = 1.0, first, None
+        holding = any(
+            _hold_too_much(h, float(motor_torque_at(h, ctx.hold_pick[j], 0.0)), allowed[j])
+            for j, h in enumerate(hw)
+        )
+        if not ok and _slowable(first[3], holding):
+            k, res, forced = least_slowdown(lambda k: (True, first) if k == 1.0 else run(k))
+            if not math.isfinite(k):
+                res = first
+    T_slow, dwell, limiting, checks, phid = res
+    T = timing.cycle_time
+    if not math.isfinite(k):
+        T_slow = T
     failed = [f"{c['name']} j{c['joint']}" for c in checks if not c["passed"]]
+    kk = k if math.isfinite(k) else 1.0
     return DrivetrainDesign(
         parameters=dict(ctx.parameters),
         options=options,
-        cycle_time_s=timing.cycle_time,
-        sustained_cycle_time_s=timing.cycle_time + dwell,
+        cycle_time_s=T,
+        sustained_cycle_time_s=(T if kk == 1.0 else T_slow) + dwell,
         moving_mass_kg=_moving_mass(ctx, options),
         peak_joint_speed_deg_s=tuple(
             float(v) for v in np.max(np.abs(phid), axis=0) * 180 / math.pi
@@ -1994,12 +2172,30 @@ def verify_design(
         limiting=tuple(failed or limiting or [s[4] for s in timing.active_spans()][:1]),
         joints=tuple(ctx.settings.joints),
         method="standard_cycle",
-        speeds=_speed_report(timing, hw, ctx.settings.joints),
+        speeds=_speed_report(timing, hw, ctx.settings.joints, kk),
+        slowdown=k,
+        slowdown_forced_by=_forced_by(forced[3]) if forced is not None else (),
+        slowed_cycle_time_s=T if kk == 1.0 else T_slow,
     )
 
 
+def _slowed_trajectory(timing: Any, k: float) -> Any:
+    """The standard cycle's trajectory with each leg run ``k`` times slower
+    (:meth:`hsarm_core.Trajectory.retimed`: speeds / k, accelerations / k^2) and the
+    cycle's dwells kept; ``k = 1``: the cycle's own trajectory."""
+    if k == 1.0:
+        return timing.trajectory
+    from hsarm_core.motion.cycle import concatenate_moves
+
+    pieces = [
+        p if isinstance(p, float) else p.to_trajectory().retimed(p.duration * k)
+        for p in timing._pieces()
+    ]
+    return concatenate_moves(pieces, "standard_cycle")
+
+
 def _speed_report(
-    timing: Any, hw: Sequence[JointHardware], joints: Sequence[int]
+    timing: Any, hw: Sequence[JointHardware], joints: Sequence[int], slowdown: float = 1.0
 ) -> tuple[dict[str, Any], ...]:
     """Per chosen joint: the cycle's peak actuator speed (what the motor turns, over the
     ratio) and DH joint speed [deg/s], the time-optimal program's active limit on the
@@ -2007,7 +2203,8 @@ def _speed_report(
     ``"drive_input_speed j1"``, ``"voltage j2"``, ``"motor_current j1"``), and the
     joint's speed caps at the output: the motor's maximum speed, the drive's maximum
     input speed, each over the ratio, and the no-load speed at the amplifier's output
-    voltage (back EMF ``motor.voltage(0, w)`` = ``V_max``)."""
+    voltage (back EMF ``motor.voltage(0, w)`` = ``V_max``). The speeds of a cycle run
+    ``slowdown`` times slower are the time-optimal cycle's over it."""
     from hsarm_core.dynamics import joint_to_actuator
 
     arm = timing.arm
@@ -2043,8 +2240,8 @@ def _speed_report(
         out.append(
             {
                 "joint": j + 1,
-                "peak_actuator_deg_s": best[j][0] * deg,
-                "peak_dh_deg_s": best[j][1] * deg,
+                "peak_actuator_deg_s": best[j][0] * deg / slowdown,
+                "peak_dh_deg_s": best[j][1] * deg / slowdown,
                 "active_limit_at_peak": best[j][2],
                 "speed_caps_deg_s": {k: float(v) for k, v in caps.items()},
                 "lowest_cap": low,
@@ -2297,9 +2494,10 @@ def codesign(
         co = min(ok, key=lambda d: (_objective(settings, d), d.sustained_cycle_time_s))
     else:
         co = verify_design(ctx_seq, all_grid.options)
+    # a gain compares designs that run their cycle: both pass (slowed if they must)
     gain = (
         co.sustained_cycle_time_s / sequential.sustained_cycle_time_s
-        if math.isfinite(sequential.sustained_cycle_time_s)
+        if co.passed and sequential.passed
         else math.nan
     )
     ratios_txt = ", ".join(f"1:{r:g}" for r in settings.sequential_ratios)
