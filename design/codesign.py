@@ -1364,7 +1364,7 @@ def evaluate_candidate(
             _hold_too_much(h, float(first[0].hold[j]), allowed[j]) for j, h in enumerate(hw)
         )
         if not ok and _slowable(first[3], holding):
-            k, res, forced = least_slowdown(lambda k: (True, first) if k == 1.0 else run(k))
+            k, res, forced = least_slowdown(lambda k: (False, first) if k == 1.0 else run(k))
             if not math.isfinite(k):
                 # no slow-down passes: report the time-optimal cycle's failures
                 res = first
@@ -2150,7 +2150,7 @@ def verify_design(
             for j, h in enumerate(hw)
         )
         if not ok and _slowable(first[3], holding):
-            k, res, forced = least_slowdown(lambda k: (True, first) if k == 1.0 else run(k))
+            k, res, forced = least_slowdown(lambda k: (False, first) if k == 1.0 else run(k))
             if not math.isfinite(k):
                 res = first
     T_slow, dwell, limiting, checks, phid = res
