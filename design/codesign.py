@@ -309,6 +309,15 @@ class DrivetrainDesign:
         }
 
 
+def _sustained_gain(design: DrivetrainDesign, baseline: DrivetrainDesign) -> float:
+    """``design`` / ``baseline`` sustained cycle time when both pass their checks
+    (slowed if they must, :func:`least_slowdown`); nan otherwise: a design that cannot
+    run its cycle has no cycle time to compare."""
+    if not (design.passed and baseline.passed):
+        return math.nan
+    return design.sustained_cycle_time_s / baseline.sustained_cycle_time_s
+
+
 def _json_check(c: Mapping[str, Any]) -> dict[str, Any]:
     out = dict(c)
     for k in ("value", "limit"):
@@ -361,12 +370,8 @@ class CodesignResult:
         for key, d in self.references.items():
             r = d.summary()
             r["how"] = self.baselines.get(key, "")
-            t = d.sustained_cycle_time_s
-            r["gain"] = (
-                float(self.codesign.sustained_cycle_time_s / t)
-                if d.passed and self.codesign.passed
-                else None
-            )
+            g = _sustained_gain(self.codesign, d)
+            r["gain"] = float(g) if math.isfinite(g) else None
             refs[key] = r
         return {
             "cycle": dict(self.cycle),
@@ -2495,11 +2500,7 @@ def codesign(
     else:
         co = verify_design(ctx_seq, all_grid.options)
     # a gain compares designs that run their cycle: both pass (slowed if they must)
-    gain = (
-        co.sustained_cycle_time_s / sequential.sustained_cycle_time_s
-        if co.passed and sequential.passed
-        else math.nan
-    )
+    gain = _sustained_gain(co, sequential)
     ratios_txt = ", ".join(f"1:{r:g}" for r in settings.sequential_ratios)
     baselines = {
         "sequential": (

@@ -1,0 +1,185 @@
+"""The least slow-down of a cycle that fails a check no dwell fixes (issue 13): the
+bisection against a closed form on one joint (a pure inertia's speed-weighted average
+drive torque falls as 1 / k^2), the factor found passes and one a tolerance below fails,
+the sequential design of the study slowed until it runs its cycle, and a gain only
+between passing designs."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from design.codesign import (
+    SLOWDOWN_RTOL,
+    CandidateContext,
+    CodesignSettings,
+    CycleSpec,
+    DrivetrainDesign,
+    JointOption,
+    _Leg,
+    _sustained_gain,
+    evaluate_candidate,
+    least_slowdown,
+    verify_design,
+)
+from hsarm_core.hardware import load_catalog
+from hsarm_core.motion.path import PathSamples
+
+GOLD = "kollmorgen_goldline_b_102_a_21"
+AMP = "kollmorgen_servostar_sr03000"
+DENSITY = 20  # design.codesign.TRACE_DENSITY: the fine table's points per segment
+
+
+@pytest.fixture(scope="module")
+def catalog():
+    return load_catalog()
+
+
+def _inertia_context(catalog, hardware, inertia, distance, n=101):
+    """One joint turning a constant inertia [kg m^2] through ``distance`` [rad] rest to
+    rest, no gravity, no velocity terms (``tau = inertia phi''``, ``phi = distance s``),
+    with the fine table the trace reads (``DENSITY`` points per segment)."""
+    s = np.linspace(0.0, 1.0, n)
+    r = np.arange(DENSITY) / DENSITY
+    fs = np.append((s[:-1, None] + np.diff(s)[:, None] * r).ravel(), s[-1])
+
+    def samples(x):
+        one, zero = np.ones((x.size, 1)), np.zeros((x.size, 1))
+        phi = distance * x[:, None]
+        p = PathSamples(
+            x, phi, distance * one, zero, phi, distance * one, zero, distance * one, zero
+        )
+        return p, one, zero
+
+    path, one, zero = samples(s)
+    _, fone, fzero = samples(fs)
+    a = inertia * distance * one
+    fine = (inertia * distance * fone, fzero, fzero, distance * fone, fzero)
+    leg = _Leg(s, np.diff(s), path, a, zero, zero, fs, fine)
+    return CandidateContext(
+        arm=None, carried=None, cycle=CycleSpec(), catalog=catalog,
+        settings=CodesignSettings(joints=(0,)), base_hardware=(hardware,), legs=(leg,),
+        P=np.eye(1), P_inv=np.eye(1), hold_pick=np.zeros(1), hold_place=np.zeros(1),
+    )  # fmt: skip
+
+
+def _check(design, name):
+    return next(c for c in design.checks if c["name"] == name)
+
+
+def test_least_slowdown_bisects_to_its_tolerance():
+    """A monotone pass/fail at k* = 1.37: the factor passes, is within the tolerance of
+    k*, and one tolerance below fails; a design failing at k_max gets inf."""
+    calls = []
+
+    def run(k):
+        calls.append(k)
+        return k >= 1.37, k
+
+    k, res, failing = least_slowdown(run)
+    assert k >= 1.37 and res == k
+    assert k * (1 - SLOWDOWN_RTOL) < 1.37 and failing < 1.37
+    assert k - failing <= SLOWDOWN_RTOL * k
+    assert calls[:2] == [1.0, 2.0]
+    assert least_slowdown(lambda k: (True, k)) == (1.0, 1.0, None)
+    k, res, failing = least_slowdown(lambda k: (False, k), k_max=4.0)
+    assert math.isinf(k) and res == 1.0 and failing == 4.0
+
+
+@pytest.mark.parametrize(
+    ("drive", "inertia", "distance"),
+    [("hd_csg_20_100", 2.0, 1.0), ("hd_csg_14_100", 1.0, 1.0)],
+)
+def test_one_joint_slowdown_matches_the_closed_form_of_a_pure_inertia(
+    catalog, thesis_setup, drive, inertia, distance
+):
+    """A pure inertia: the drive torque is ``inertia phi''`` (~ 1 / k^2 slowed by k), the
+    motor speed ~ 1 / k, so the speed-weighted average ``(sum w T^3 / sum w)^(1/3)``
+    falls exactly as 1 / k^2: the least factor is ``k = sqrt(T_av(1) / T_av_limit)``.
+    The engine's bisection finds it (to its tolerance plus the 1 ms sampling of the
+    slowed trace), the check that forced it is the average torque, the design passes at
+    k and fails at ``k (1 - SLOWDOWN_RTOL)``; sustained = the slowed cycle + its dwell."""
+    ctx = _inertia_context(catalog, thesis_setup.hardware[0], inertia, distance)
+    opt = [JointOption(GOLD, drive, AMP, 100.0)]
+    fast = evaluate_candidate(ctx, opt, slowdown=1.0)
+    av = _check(fast, "drive_average_torque")
+    assert not av["passed"]
+    assert {c["name"] for c in fast.failed} <= {"drive_average_torque"}
+    k_cf = math.sqrt(av["value"] / av["limit"])
+    d = evaluate_candidate(ctx, opt)
+    assert d.passed and d.slowdown > 1.0
+    assert d.slowdown == pytest.approx(k_cf, rel=2e-3)
+    assert d.slowdown_forced_by == ("drive_average_torque j1",)
+    assert d.cycle_time_s == pytest.approx(fast.cycle_time_s, rel=1e-12)
+    assert d.slowed_cycle_time_s == pytest.approx(d.slowdown * fast.cycle_time_s, abs=1e-9)
+    assert d.sustained_cycle_time_s >= d.slowed_cycle_time_s
+    # the 1 / k^2 law itself, on the engine's trace
+    av_k = _check(d, "drive_average_torque")["value"]
+    assert av_k == pytest.approx(av["value"] / d.slowdown**2, rel=2e-3)
+    below = evaluate_candidate(ctx, opt, slowdown=d.slowdown * (1 - SLOWDOWN_RTOL))
+    assert not below.passed
+    assert not _check(below, "drive_average_torque")["passed"]
+    s = d.summary()
+    assert s["slowdown"] == d.slowdown and s["slowdown_forced_by"] == ["drive_average_torque j1"]
+    assert s["dwell_s"] == pytest.approx(d.sustained_cycle_time_s - d.slowed_cycle_time_s)
+
+
+def test_a_design_passing_at_full_speed_is_unchanged(catalog, thesis_setup):
+    ctx = _inertia_context(catalog, thesis_setup.hardware[0], 0.5, 0.3)
+    opt = [JointOption(GOLD, "hd_csg_20_100", AMP, 100.0)]
+    d = evaluate_candidate(ctx, opt)
+    assert d.passed and d.slowdown == 1.0 and d.slowdown_forced_by == ()
+    assert d.slowed_cycle_time_s == d.cycle_time_s
+
+
+def test_the_sequential_parts_run_the_cycle_only_slowed():
+    """The study's sequential parts (sized for the source's moves at 1:100) on its
+    five-bar: the time-optimal cycle fails the drives' average torque (speed weighted: a
+    dwell does not lower it); verify_design slows the cycle until it passes, strict, on
+    hsarm_core.motion.standard_cycle's trajectory, and a factor a tolerance below fails."""
+    from design import design_to_arm
+    from hsarm.codesign import study_catalog
+    from hsarm.resolve import prepare_study
+
+    st = prepare_study("studies/codesign_cycle.yaml")
+    problem = st.problems["five_bar"]
+    params = problem.parameters([v.start for v in problem.variables])
+    params = {k: float(v) for k, v in params.items()}
+    arm = design_to_arm(st.base_arm, problem.mechanism, params)
+    catalog = study_catalog(load_catalog(), st.hardware)
+    ctx = CandidateContext.build(
+        arm, None, catalog, CodesignSettings(), st.hardware, parameters=params
+    )
+    amp = "servo_drive_400v_5a"
+    opts = [
+        JointOption("beckhoff_am8131_0fh0", "hd_csg_25_100", amp, 100.0),
+        JointOption("beckhoff_am8122_0fh1", "hd_csg_20_100", amp, 100.0),
+        JointOption("beckhoff_am8122_0fh1", "hd_csg_20_100", amp, 100.0),
+    ]
+    fast = verify_design(ctx, opts, slowdown=1.0)
+    assert not fast.passed
+    assert any(c["name"] == "drive_average_torque" for c in fast.failed)
+    d = verify_design(ctx, opts)
+    assert d.passed and d.slowdown > 1.0
+    assert any(f.startswith("drive_average_torque") for f in d.slowdown_forced_by)
+    assert d.cycle_time_s == fast.cycle_time_s
+    assert d.sustained_cycle_time_s > d.slowdown * fast.cycle_time_s - 1e-9
+    assert all(
+        s["peak_actuator_deg_s"] < f["peak_actuator_deg_s"] for s, f in zip(d.speeds, fast.speeds)
+    )
+    assert not verify_design(ctx, opts, slowdown=d.slowdown * (1 - SLOWDOWN_RTOL)).passed
+
+
+def _design(passed, sustained):
+    chk = {"name": "x", "joint": 1, "value": 0.0 if passed else 2.0, "limit": 1.0}
+    chk["passed"] = passed
+    return DrivetrainDesign({}, (), 0.5, sustained, 1.0, (), (chk,), ())
+
+
+def test_the_gain_compares_only_designs_that_pass():
+    ok, also_ok, failing = _design(True, 0.8), _design(True, 1.0), _design(False, 0.6)
+    assert _sustained_gain(ok, also_ok) == pytest.approx(0.8)
+    assert math.isnan(_sustained_gain(ok, failing))
+    assert math.isnan(_sustained_gain(failing, ok))
