@@ -70,13 +70,25 @@ CODESIGN_METADATA: dict[str, dict[str, str]] = {
     "cycle_time_s": {"unit": "s", "label": "the cycle's time-optimal period (moves + dwells)"},
     "sustained_cycle_time_s": {
         "unit": "s",
-        "label": "the shortest period the motors sustain indefinitely (RMS torque, winding "
-        "temperature): the cycle + the least extra dwell",
+        "label": "the shortest period the design sustains indefinitely with every check "
+        "passing: the cycle slowed by the least factor that passes (slowdown) + the least "
+        "extra dwell (RMS torque, winding temperature)",
     },
+    "slowdown": {
+        "unit": "-",
+        "label": "least time-scaling factor k >= 1 of the cycle at which every check "
+        "passes (1: the time-optimal cycle passes; null: no k up to 8 does)",
+    },
+    "slowed_cycle_time_s": {"unit": "s", "label": "k x the moves + the cycle's dwells"},
+    "dwell_s": {"unit": "s", "label": "the least extra dwell at the pick point"},
     "moving_mass_kg": {"unit": "kg", "label": "the mechanism's moving mass (links, drives)"},
     "gear_ratios": {"unit": "-", "label": "the gear ratio of each co-designed joint"},
     "peak_joint_speed_deg_s": {"unit": "deg/s", "label": "the cycle's peak speed per joint"},
-    "gain": {"unit": "-", "label": "co-designed / sequential sustained cycle time (< 1: shorter)"},
+    "gain": {
+        "unit": "-",
+        "label": "co-designed / sequential sustained cycle time (< 1: shorter); null "
+        "unless both pass",
+    },
 }
 
 _JOINT_CLASSES = {1: "base", 2: "base", 3: "base", 4: "forearm", 5: "wrist", 6: "wrist"}
@@ -611,6 +623,8 @@ def codesign_tables(
                     "design": key,
                     **p,
                     "cycle_time_s": d["cycle_time_s"],
+                    "slowdown": d.get("slowdown"),
+                    "slowed_cycle_time_s": d.get("slowed_cycle_time_s"),
                     "sustained_cycle_time_s": d["sustained_cycle_time_s"],
                     "moving_mass_kg": d["moving_mass_kg"],
                 }
@@ -621,6 +635,7 @@ def codesign_tables(
         row: dict[str, Any] = {
             "candidate": i,
             "cycle_time_s": _num(d.cycle_time_s),
+            "slowdown": _num(getattr(d, "slowdown", 1.0)),
             "sustained_cycle_time_s": _num(d.sustained_cycle_time_s),
             "moving_mass_kg": _num(d.moving_mass_kg),
             "feasible": bool(getattr(d, "passed", all(bool(c.get("passed")) for c in d.checks)))
@@ -631,7 +646,10 @@ def codesign_tables(
             row[f"harmonic_drive{j}"] = o.harmonic_drive
             row[f"gear_ratio{j}"] = float(o.gear_ratio)
         cand.append(row)
-    columns = ["candidate", "cycle_time_s", "sustained_cycle_time_s", "moving_mass_kg", "feasible"]
+    columns = [
+        "candidate", "cycle_time_s", "slowdown", "sustained_cycle_time_s", "moving_mass_kg",
+        "feasible",
+    ]  # fmt: skip
     return {
         "codesign_designs.csv": pd.DataFrame(rows),
         "codesign_checks.csv": pd.DataFrame(checks),

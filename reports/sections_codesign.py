@@ -85,6 +85,13 @@ def _design_rows(cd: Mapping[str, Any]) -> list[list[Any]]:
     designs = [d for _, _, d in _designs(cd)]
     rows: list[list[Any]] = [
         ["cycle time (time-optimal)", "s", *(d.get("cycle_time_s") for d in designs)],
+        ["least slow-down k at which every check passes", "-",
+         *(d.get("slowdown") for d in designs)],
+        ["check that forced the slow-down", "",
+         *(", ".join(d.get("slowdown_forced_by") or []) or None for d in designs)],
+        ["slowed cycle (k x moves + dwells)", "s",
+         *(d.get("slowed_cycle_time_s") for d in designs)],
+        ["least extra dwell", "s", *(d.get("dwell_s") for d in designs)],
         ["sustained cycle time", "s", *(d.get("sustained_cycle_time_s") for d in designs)],
         ["co-designed / this sustained cycle time", "-",
          *(_ratio((cd.get("codesign") or {}).get("sustained_cycle_time_s"),
@@ -282,15 +289,27 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
             ),
         )
     )  # fmt: skip
+    sec.p(
+        "A design whose time-optimal cycle fails a check is slowed as an engineer running "
+        "it would: the cycle time-scaled by the least factor k >= 1 at which every check "
+        "passes (joint speeds / k, accelerations / k^2: exact for the inertial and velocity "
+        "torques, which fall as 1 / k^2; gravity stays), found by bisection to a relative "
+        f"{fmt((cd.get('sequential') or {}).get('slowdown_rtol'))} of k, then the least "
+        "dwell at the pick point on top of the slowed cycle; sustained = k x moves + the "
+        "cycle's dwells + that dwell. A dwell at rest lowers the RMS torque, the winding "
+        "rise and the amplifier's RMS current but not the drive's speed-weighted average "
+        "torque (sum w T^3 / sum w)^(1/3), nor a peak: those need k. k = 1: the cycle "
+        "passes as planned. Left out: a slower motion of only the joint or leg that fails "
+        "(the whole cycle is scaled), which would cost less time."
+    )
     for key, label, d in _designs(cd):
         if d.get("passed") is False and key != "codesign":
             sec.warning(
                 html(
-                    "The {} design fails checks on the cycle ({}): its sustained cycle time "
-                    "is the time-optimal cycle plus the thermal dwell and counts no slowing "
-                    "that would make it pass, so the gain against it compares a passing "
-                    "design with a failing one.",
+                    "The {} design fails checks on the cycle ({}) even slowed "
+                    "{}: no gain is computed against it.",
                     label, ", ".join(d.get("limiting") or []),
+                    "(no factor up to 8 passes)" if d.get("slowdown") is None else "",
                 )
             )  # fmt: skip
         if d.get("how"):
