@@ -103,6 +103,7 @@ __all__ = [
     "joint_options",
     "least_slowdown",
     "select_parts",
+    "slowed_cycle_trajectory",
     "sold_ratios",
     "verify_design",
 ]
@@ -2126,7 +2127,7 @@ def verify_design(
     def run(k: float) -> tuple[bool, tuple[Any, ...]]:
         # the cycle k times slower (each leg retimed, the dwells kept), its least dwell
         # (sustained_cycle) and the strict checks on its trajectory every 1 ms
-        traj = _slowed_trajectory(timing, k)
+        traj = slowed_cycle_trajectory(timing, k)
         try:
             sus = sustained_cycle(timing.arm, traj, hw, dt=TRACE_PERIOD, ambient_c=spec.ambient_c)
             dwell, limiting = sus.dwell, list(sus.limiting)
@@ -2184,7 +2185,7 @@ def verify_design(
     )
 
 
-def _slowed_trajectory(timing: Any, k: float) -> Any:
+def slowed_cycle_trajectory(timing: Any, k: float) -> Any:
     """The standard cycle's trajectory with each leg run ``k`` times slower
     (:meth:`hsarm_core.Trajectory.retimed`: speeds / k, accelerations / k^2) and the
     cycle's dwells kept; ``k = 1``: the cycle's own trajectory."""

@@ -425,11 +425,17 @@ def with_hold(trajectory: Any, hold: float) -> Any:
 
 
 def cycle_move(
-    spec: StudySpec, arm: hc.Arm, hardware: Sequence[JointHardware], limits: Mapping[str, Any]
+    spec: StudySpec,
+    arm: hc.Arm,
+    hardware: Sequence[JointHardware],
+    limits: Mapping[str, Any],
+    slowdown: float = 1.0,
 ) -> Any:
     """The standard cycle timed time-optimally on the co-designed arm
-    (:func:`hsarm_core.motion.standard_cycle`, its own grid checks) and followed by the
-    sustained cycle's extra dwell at the pick point
+    (:func:`hsarm_core.motion.standard_cycle`, its own grid checks), run ``slowdown``
+    times slower if the engine had to slow it to pass its checks
+    (:func:`design.codesign.slowed_cycle_trajectory`: each leg retimed, the dwells
+    kept), and followed by the sustained cycle's extra dwell at the pick point
     (:func:`hsarm_core.motion.sustained_cycle`): a validation move whose back-to-back
     repetition is the sustained cycle. A cycle no dwell makes sustainable is validated
     without one (and its thermal checks fail, as they should)."""
@@ -445,18 +451,22 @@ def cycle_move(
         corner_radius=1e-3 * c["corner_radius_mm"], dwell=c["dwell_s"],
         n_grid=cd.n_grid or motion.n_grid, **limits,
     )  # fmt: skip
+    k = float(slowdown) if slowdown is not None and math.isfinite(slowdown) else 1.0
+    traj = engine_module().slowed_cycle_trajectory(timing, k)
     try:
         dwell = sustained_cycle(
-            timing.arm, timing.trajectory, tuple(hardware), dt=1e-3, ambient_c=c["ambient_c"]
+            timing.arm, traj, tuple(hardware), dt=1e-3, ambient_c=c["ambient_c"]
         ).dwell
         extra = f" + {dwell:.3f} s sustained dwell at the pick point"
     except HardwareLimitExceeded as exc:
         dwell, extra = 0.0, f" (no dwell sustains it: {exc})"
     note = (
         f"the standard cycle on the co-designed arm, time-optimal with {c['payload_kg']:g} kg, "
-        f"{timing.cycle_time:.3f} s{extra}"
+        f"{timing.cycle_time:.3f} s"
+        + (f", run {k:.4g} x slower ({traj.duration:.3f} s) to pass its checks" if k != 1.0 else "")
+        + extra
     )
-    return Move("codesign_cycle", with_hold(timing.trajectory, dwell), note)
+    return Move("codesign_cycle", with_hold(traj, dwell), note)
 
 
 def _drive(catalog: Catalog, option: Any) -> Any:

@@ -943,7 +943,7 @@ def _codesign(
     block["exported"] = {"arm.urdf": "the co-designed arm", "arm.mjcf": "the co-designed arm"}
     moves: tuple[Any, ...] = ()
     if cd.validate_cycle and spec.validation is not None and spec.validation.enabled:
-        moves = (_cycle_move(run, chosen, hardware),)
+        moves = (_cycle_move(run, chosen, hardware, result.codesign.slowdown),)
     return block, chosen, hardware, moves
 
 
@@ -976,12 +976,12 @@ def _sizing_requirement(run: _Run, problem: Any, optimum: Any) -> Any:
     )
 
 
-def _cycle_move(run: _Run, arm: hc.Arm, hardware: tuple[Any, ...]) -> Any:
-    """The standard cycle on the co-designed arm with its sustained dwell: a validation
-    move (:func:`hsarm.codesign.cycle_move`)."""
+def _cycle_move(run: _Run, arm: hc.Arm, hardware: tuple[Any, ...], slowdown: float = 1.0) -> Any:
+    """The standard cycle on the co-designed arm, slowed by the engine's least passing
+    factor, with its sustained dwell: a validation move (:func:`hsarm.codesign.cycle_move`)."""
     from .codesign import cycle_move
 
-    return cycle_move(run.spec, arm, hardware, _joint_limits(run, arm))
+    return cycle_move(run.spec, arm, hardware, _joint_limits(run, arm), slowdown)
 
 
 def _closed_loop_verdict(
