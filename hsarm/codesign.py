@@ -452,7 +452,7 @@ def cycle_move(
         n_grid=cd.n_grid or motion.n_grid, **limits,
     )  # fmt: skip
     k = float(slowdown) if slowdown is not None and math.isfinite(slowdown) else 1.0
-    traj = engine_module().slowed_cycle_trajectory(timing, k)
+    traj = timing.trajectory if k == 1.0 else engine_module().slowed_cycle_trajectory(timing, k)
     try:
         dwell = sustained_cycle(
             timing.arm, traj, tuple(hardware), dt=1e-3, ambient_c=c["ambient_c"]

@@ -943,7 +943,7 @@ def _codesign(
     block["exported"] = {"arm.urdf": "the co-designed arm", "arm.mjcf": "the co-designed arm"}
     moves: tuple[Any, ...] = ()
     if cd.validate_cycle and spec.validation is not None and spec.validation.enabled:
-        moves = (_cycle_move(run, chosen, hardware, result.codesign.slowdown),)
+        moves = (_cycle_move(run, chosen, hardware, getattr(result.codesign, "slowdown", 1.0)),)
     return block, chosen, hardware, moves
 
 
