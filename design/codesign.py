@@ -102,6 +102,7 @@ __all__ = [
     "joint_checks",
     "joint_options",
     "least_slowdown",
+    "planning_hardware",
     "select_parts",
     "slowed_cycle_trajectory",
     "sold_ratios",
@@ -175,6 +176,12 @@ class CodesignSettings:
     max_evaluations : int
         Full evaluations :func:`select_parts` may spend; if the bound has not closed the
         search by then, the result says so (``exact=False``) with the gap.
+    torque_headroom : float
+        Fraction of the peak torque limits kept free for the feedback when planning
+        (:func:`planning_hardware`: the motor's peak torque, the amplifier's peak
+        current, the drive's repeated and momentary peak torque scaled by ``1 - h`` in
+        the time-optimal program); the checks stay against the full limits. Default 0:
+        the plan rides the limits exactly, as the source's time-optimal moves do.
     """
 
     joints: tuple[int, ...] = (0, 1, 2)
@@ -193,8 +200,13 @@ class CodesignSettings:
     ambient_c: float = 40.0
     batch: int = 64
     max_evaluations: int = 20000
+    torque_headroom: float = 0.0
 
     def __post_init__(self) -> None:
+        if not 0.0 <= self.torque_headroom < 1.0:
+            raise ModelError(
+                f"torque_headroom: expected a fraction in [0, 1), got {self.torque_headroom!r}"
+            )
         if self.objective not in ("sustained_cycle_time", "moving_mass", "weighted"):
             raise ModelError(
                 "objective: expected 'sustained_cycle_time', 'moving_mass' or 'weighted', "
@@ -652,6 +664,35 @@ class _LegTiming:
     labels: tuple[str, ...]
 
 
+def planning_hardware(hw: Sequence[JointHardware], headroom: float) -> tuple[JointHardware, ...]:
+    """The hardware the cycle is planned with: the peak torque limits scaled by
+    ``1 - headroom`` (the motor's peak torque, the amplifier's peak current, hence the
+    commandable torque :attr:`~hsarm_core.hardware.JointHardware.motor_torque_limit`, and
+    the drive's repeated and momentary peak torque), the rest as given, so a controller
+    tracking the plan keeps that fraction for its feedback. ``headroom = 0``: ``hw``."""
+    hw = tuple(hw)
+    if headroom <= 0.0:
+        return hw
+    f = 1.0 - float(headroom)
+    out = []
+    for h in hw:
+        out.append(
+            dataclasses.replace(
+                h,
+                motor=dataclasses.replace(h.motor, peak_torque=f * h.motor.peak_torque),
+                amplifier=dataclasses.replace(
+                    h.amplifier, peak_current=f * h.amplifier.peak_current
+                ),
+                drive=dataclasses.replace(
+                    h.drive,
+                    repeated_peak_torque=f * h.drive.repeated_peak_torque,
+                    momentary_peak_torque=f * h.drive.momentary_peak_torque,
+                ),
+            )
+        )
+    return tuple(out)
+
+
 def _voltage_joints(hw: tuple[JointHardware, ...]) -> np.ndarray:
     """Joints whose voltage limit can bind: ``V(i(T_limit), w_max) > V_max`` of the motor's
     own law at its current limit and fastest allowed shaft speed. Elsewhere the current
@@ -678,7 +719,9 @@ def _leg_rows(
     """The envelope rows of ``hw`` at the leg's grid points; ``keep`` (bool per joint)
     keeps only those joints' rows; ``which`` 'fixed' (all but the voltage rows),
     'voltage' (those, for the joints :func:`_voltage_joints` names) or 'all'. Returns
-    the Rows and the speed cap."""
+    the Rows and the speed cap. The peak torque limits are the planning ones
+    (:func:`planning_hardware` with ``settings.torque_headroom``)."""
+    hw = planning_hardware(hw, ctx.settings.torque_headroom)
     D = np.array([h.reflected_inertia for h in hw])
     a, b, c = terms if terms is not None else (leg.a, leg.b, leg.c)
     p = leg.path
@@ -749,7 +792,9 @@ def _fine_ratios(
 ) -> dict[str, np.ndarray]:
     """Per segment and joint the largest ``|value| / limit`` between the grid points (the
     fine table, 20 points per segment) of the motor current, gear torque and voltage
-    limits, each segment at its own constant ``s_ddot``: shape (N, n) each."""
+    limits (the planning ones, :func:`planning_hardware`), each segment at its own
+    constant ``s_ddot``: shape (N, n) each."""
+    hw = planning_hardware(hw, ctx.settings.torque_headroom)
     a, b, c, dphi, ddphi = leg.fine
     N = leg.delta.size
     f = np.arange(leg.fine_s.size)
@@ -2114,7 +2159,9 @@ def verify_design(
     spec = ctx.cycle
     try:
         timing = standard_cycle(
-            ctx.arm, spec.start, spec.direction, hardware=hw, payload_kg=ctx.settings.payload_kg,
+            ctx.arm, spec.start, spec.direction,
+            hardware=planning_hardware(hw, ctx.settings.torque_headroom),
+            payload_kg=ctx.settings.payload_kg,
             corner_radius=spec.corner_radius, dwell=spec.dwell, n_grid=int(n_grid or ctx.settings.n_grid),
         )  # fmt: skip
     except ModelError as exc:

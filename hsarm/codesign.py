@@ -288,6 +288,7 @@ def engine_settings(
         "harmonic_drives": _union(c.harmonic_drives for c in candidates),
         "amplifiers": _union(c.amplifiers for c in candidates),
         "ambient_c": motion.cycle.ambient_c,
+        "torque_headroom": float(cd.torque_headroom),
     }
     fields = {f.name for f in dataclasses.fields(settings_type)}
     return settings_type(**{k: v for k, v in kwargs.items() if k in fields})
@@ -446,8 +447,13 @@ def cycle_move(
     motion, cd = spec.motion, spec.codesign
     assert motion is not None and cd is not None
     c = cycle_input(spec)
+    plan = (
+        engine_module().planning_hardware(tuple(hardware), float(cd.torque_headroom))
+        if cd.torque_headroom > 0
+        else tuple(hardware)
+    )
     timing = standard_cycle(
-        arm, c["start_m"], c["direction"], hardware=tuple(hardware), payload_kg=c["payload_kg"],
+        arm, c["start_m"], c["direction"], hardware=plan, payload_kg=c["payload_kg"],
         corner_radius=1e-3 * c["corner_radius_mm"], dwell=c["dwell_s"],
         n_grid=cd.n_grid or motion.n_grid, **limits,
     )  # fmt: skip
@@ -594,6 +600,7 @@ def codesign_summary(
             "objective": cd.objective,
             "weights": list(cd.weights),
             "ratios": [float(r) for r in cd.ratios],
+            "torque_headroom": float(cd.torque_headroom),
             "method": result.method,
             "n_candidates": int(result.n_candidates),
             "n_evaluated": int(result.n_evaluated),

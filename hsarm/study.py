@@ -608,6 +608,16 @@ class CodesignSpec(_Model):
         description="validate the co-designed arm in closed loop on the cycle as well as "
         "on the validation moves",
     )
+    torque_headroom: float = Field(
+        default=0.0,
+        ge=0.0,
+        lt=1.0,
+        description="fraction of the peak torque limits (motor peak torque, amplifier peak "
+        "current, drive repeated and momentary peak torque) kept free for the feedback when "
+        "the cycle is planned (engine, verification and the validated cycle); the checks "
+        "stay against the full limits. Default 0: the plan rides the limits, as the "
+        "source's time-optimal moves do, and results without the key are unchanged",
+    )
 
     @model_validator(mode="after")
     def _check(self) -> CodesignSpec:

@@ -302,6 +302,18 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
         "passes as planned. Left out: a slower motion of only the joint or leg that fails "
         "(the whole cycle is scaled), which would cost less time."
     )
+    headroom = cd.get("torque_headroom")
+    if headroom is not None:
+        sec.p(
+            html(
+                "Torque headroom when planning (codesign.torque_headroom): {}. Every cycle "
+                "above was planned with the motors' peak torque, the amplifiers' peak "
+                "current and the drives' repeated and momentary peak torque times {} (the "
+                "rest kept for the feedback of the closed loop); the checks are against "
+                "the full limits.",
+                fmt(headroom), fmt(1.0 - float(headroom)),
+            )
+        )  # fmt: skip
     for key, label, d in _designs(cd):
         if d.get("passed") is False and key != "codesign":
             sec.warning(

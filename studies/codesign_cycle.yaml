@@ -140,6 +140,12 @@ codesign:
     amplifiers: [servo_drive_400v_5a]
   compare: sequential
   validate_cycle: true
+  # Peak torque kept free for the feedback when planning (motor peak torque, amplifier
+  # peak current, drive repeated/momentary peak; checks stay against the full limits).
+  # Why 0.3: planned at the limits (0), the closed-loop run of the co-designed cycle
+  # (validation, summary.json validation.checks) exceeded the drives' repeated peak torque
+  # by 25 % (joints 2, 3) to 45 % (joint 1); 0.3 leaves 1 / 0.7 = 1.43x for the feedback.
+  torque_headroom: 0.3
 
 validation:
   payload_kg: 1.0

@@ -183,3 +183,43 @@ def test_the_gain_compares_only_designs_that_pass():
     assert _sustained_gain(ok, also_ok) == pytest.approx(0.8)
     assert math.isnan(_sustained_gain(ok, failing))
     assert math.isnan(_sustained_gain(failing, ok))
+
+
+def test_torque_headroom_plans_below_the_peak_limits_and_checks_against_the_full_ones(
+    catalog, thesis_setup
+):
+    """codesign.torque_headroom h: the cycle planned with the peak torque limits times
+    1 - h (motor peak torque, amplifier peak current, drive repeated and momentary peak),
+    the checks against the full limits. A pure inertia driven at its current limit
+    (bang-bang) takes ~1 / sqrt(1 - h) longer (the gear's friction and efficiency make
+    it approximate); its peaks stay within (1 - h) of the limits."""
+    import dataclasses
+
+    from design.codesign import planning_hardware
+    from hsarm_core.errors import ModelError
+
+    ctx0 = _inertia_context(catalog, thesis_setup.hardware[0], 0.5, 0.3)
+    opt = [JointOption(GOLD, "hd_csg_25_100", AMP, 100.0)]
+    hw = ctx0.hardware(opt)
+    assert planning_hardware(hw, 0.0) == hw
+    (p,) = planning_hardware(hw, 0.3)
+    (h,) = hw
+    assert p.motor.peak_torque == pytest.approx(0.7 * h.motor.peak_torque)
+    assert p.amplifier.peak_current == pytest.approx(0.7 * h.amplifier.peak_current)
+    assert p.drive.repeated_peak_torque == pytest.approx(0.7 * h.drive.repeated_peak_torque)
+    assert p.drive.momentary_peak_torque == pytest.approx(0.7 * h.drive.momentary_peak_torque)
+    assert p.motor.continuous_torque == h.motor.continuous_torque
+    d0 = evaluate_candidate(ctx0, opt)
+    ctx = dataclasses.replace(
+        ctx0, settings=dataclasses.replace(ctx0.settings, torque_headroom=0.3)
+    )
+    d = evaluate_candidate(ctx, opt)
+    assert d0.passed and d.passed
+    assert d.cycle_time_s / d0.cycle_time_s == pytest.approx(1 / math.sqrt(0.7), rel=0.03)
+    cur0 = _check(d0, "amplifier_peak_current")
+    cur = _check(d, "amplifier_peak_current")
+    assert cur0["value"] > 0.9 * cur0["limit"]  # the plan rides the current limit
+    assert cur["limit"] == cur0["limit"]  # checked against the full limit
+    assert cur["value"] <= 0.7 * cur["limit"] * (1 + 5e-3)
+    with pytest.raises(ModelError, match="torque_headroom"):
+        CodesignSettings(torque_headroom=1.0)

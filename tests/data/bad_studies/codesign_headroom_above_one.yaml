@@ -1,0 +1,113 @@
+# error: codesign.torque_headroom
+# A torque headroom that keeps the whole peak torque (or more) for the feedback.
+name: codesign_cycle
+description: >-
+  Drive-train co-design for the thesis five-bar: gear ratios and catalogue motors, harmonic
+  drives and amplifiers of joints 1-3 chosen with the mechanism for the shortest sustained
+  standard cycle (25/305/25 mm, 1 kg), against the sequential design; the co-designed arm
+  validated in closed loop and exported.
+arm: thesis
+seed: 13
+
+mechanisms:
+  five_bar:
+    inertia_scales_with_mass: true
+    variables:
+      m2: {lower: 1.596, upper: 2.964, initial: 2.28, unit: kg}
+      m3: {lower: 1.288, upper: 2.392, initial: 1.84, unit: kg}
+      m4: {lower: 1.4742, upper: 2.7378, initial: 2.106, unit: kg}
+      g4: {lower: 0.0, upper: 0.30, initial: 0.162, unit: m}
+      m5: {lower: 4.6543, upper: 8.6437, initial: 6.649, unit: kg}
+      g5: {lower: 0.0, upper: 0.376, initial: 0.0529, unit: m}
+    fixed:
+      l2: {value: 0.30, unit: m}
+      g2: {value: 0.1878, unit: m}
+      I2: {value: 0.0276, unit: kg m^2}
+      l3: {value: 0.22, unit: m}
+      g3: {value: 0.1437, unit: m}
+      I3: {value: 0.0137, unit: kg m^2}
+      l4: {value: 0.30, unit: m}
+      I4: {value: 0.0285, unit: kg m^2}
+      l5: {value: 0.376, unit: m}
+      I5: {value: 0.2256, unit: kg m^2}
+
+workspace:
+  theta1_deg: [0]
+  theta2_deg: {from: -17.5, to: 127.5, n: 13}
+  theta3_deg: {from: -75, to: 75, n: 13}
+
+objectives:
+  - {name: reflected_inertia, weight: 1.0, scale: 1.0}
+  - {name: moving_mass, weight: 1.0, scale: 10.0}
+
+constraints:
+  decoupling_tolerance: 0.0
+  forearm_com_min_m: 0.05
+  parallelogram_closure: true
+  reach: {radius_min_m: 0.125, radius_max_m: 0.666}
+
+solver: {n_starts: 8}
+
+hardware:
+  servo_period_ms: 1.0
+  joints:
+    - &base
+      motor: beckhoff_am8122_0fh1
+      harmonic_drive: hd_csg_25_100
+      sensor: thesis_resolver
+      amplifier: &drive400
+        name: servo_drive_400v_5a
+        motor_kinds: [brushless_ac]
+        description: a 400 V AC servo drive sized for the AM8122 (generic; no amplifier of this class in the catalogue)
+        continuous_current_A: {value: 5.0, source: "estimate: above the AM8122's 4.8 A standstill current (nameplate via [psi-ecmccfg]: holding current 4.7 A of the AM8112 class)"}
+        peak_current_A: {value: 20.0, source: "estimate: reaches the AM8122's 4.06 N m peak at Kt 0.2 N m/A"}
+        supply_voltage_V: {value: 565, source: "estimate: DC bus of a 400 V AC drive, sqrt(2) x 400 V"}
+        max_output_voltage_V: {value: 400, source: "estimate: rms line-to-line output of a 400 V drive"}
+        current_gain_A_per_V: {value: 2.0, source: "estimate: +/-10 V analog command scaled to the 20 A peak"}
+    - *base
+    - *base
+    - motor: maxon_ec_i_40_488607
+      harmonic_drive: hd_csg_14_100
+      sensor: renco_encoder_1000_lines
+      amplifier: &drive48
+        name: servo_drive_48v_30a
+        motor_kinds: [brushless_dc, brushless_ac, dc_brush]
+        description: a 48 V DC servo controller sized for the EC-i 40 (generic; estimate)
+        continuous_current_A: {value: 8.0, source: "estimate: 48 V controllers of the 50 V / 8 A class"}
+        peak_current_A: {value: 30.0, source: "estimate: 30 A peak of that class; the EC-i 40 needs 22.9 A for its 2.08 N m peak at 0.091 N m/A"}
+        supply_voltage_V: {value: 48, source: "estimate: the EC-i 40 488607 is the 48 V winding ([maxon-ec-i-40-488607])"}
+        max_output_voltage_V: {value: 46, source: "estimate: supply less the bridge drop"}
+        current_gain_A_per_V: {value: 3.0, source: "estimate: +/-10 V analog command scaled to the 30 A peak"}
+    - &wrist
+      motor: maxon_ec_45_flat_70w
+      harmonic_drive: hd_csg_14_100
+      sensor: renco_encoder_1000_lines
+      amplifier:
+        <<: *drive48
+        name: servo_drive_48v_16a
+        description: a 48 V DC servo controller sized for the EC 45 flat 70 W (generic; estimate)
+        continuous_current_A: {value: 4.0, source: "estimate: 48 V controllers of the 50 V / 5 A class"}
+        peak_current_A: {value: 16.0, source: "estimate: reaches the EC 45 flat's 1.26 N m stall torque at 0.0808 N m/A (15.6 A)"}
+        current_gain_A_per_V: {value: 1.6, source: "estimate: +/-10 V analog command scaled to the 16 A peak"}
+    - *wrist
+
+motion:
+  cycle: {kind: standard, start_m: [0.40, -0.1525, -0.10], direction: [0, 1, 0], payload_kg: 1.0, dwell_s: 0.0, corner_radius_mm: 12.5}
+  joint_limits: envelope
+  n_grid: 100
+
+codesign:
+  joints: [1, 2, 3]
+  ratios: [80, 100, 120]
+  objective: sustained_cycle_time
+  parts: {motors: all, harmonic_drives: [hd_csg_25_100, hd_csg_25_80], amplifiers: suited}
+  compare: sequential
+  validate_cycle: true
+  torque_headroom: 1.2
+
+validation:
+  payload_kg: 1.0
+  repetitions: 10
+  moves: thesis
+
+executor: local
