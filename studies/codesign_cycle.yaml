@@ -140,12 +140,10 @@ codesign:
     amplifiers: [servo_drive_400v_5a]
   compare: sequential
   validate_cycle: true
-  # Peak torque kept free for the feedback when planning (motor peak torque, amplifier
-  # peak current, drive repeated/momentary peak; checks stay against the full limits).
-  # Why 0.3: planned at the limits (0), the closed-loop run of the co-designed cycle
-  # (validation, summary.json validation.checks) exceeded the drives' repeated peak torque
-  # by 25 % (joints 2, 3) to 45 % (joint 1); 0.3 leaves 1 / 0.7 = 1.43x for the feedback.
-  torque_headroom: 0.3
+  # torque_headroom (default 0, the plan on the peak limits) is left at 0: tried at 0.3
+  # (the plan's drive peaks at 0.7x their limits), the closed loop still exceeded the
+  # drives' repeated peak torque on joints 1-3 (122/150/126 against 96/113/96 N m), so
+  # the excess is not a fraction of the plan a headroom absorbs.
 
 validation:
   payload_kg: 1.0
