@@ -14,7 +14,10 @@ Issue 13, items 1-3. Three pieces:
   ``tau_act = P^T (a u + b x + c) + N^2 J (phi' u + phi'' x)`` exactly. The thermal trace
   is sampled every 1 ms from the grid solution (constant ``s_ddot`` per segment, the terms
   interpolated from 20 points per segment), the sustained cycle is the least extra dwell
-  at the pick point as :func:`hsarm_core.motion.sustained_cycle` defines it.
+  at the pick point as :func:`hsarm_core.motion.sustained_cycle` defines it. A cycle
+  that fails a check no dwell fixes (the drives' speed-weighted average torque, a peak
+  the grid holds only to its tolerance) is first slowed by the least time-scaling factor
+  that passes (:func:`least_slowdown`; exact on the terms: ``u, x -> u / k^2, x / k^2``).
 * **The exact discrete choice** (:func:`select_parts`): branch-and-bound over the joints
   (depth first, options sorted by their bound). The bound of a joint's option is the
   time-optimal cycle time with only that joint's limits and those of the fixed joints:
@@ -2583,7 +2586,9 @@ def codesign(
         "linearly between sold ratios) on the cycle time, gradient by the envelope theorem "
         "from the time-optimal program's multipliers; the selection again at the best "
         "mechanism. Reported numbers: re-timed by hsarm_core.motion.standard_cycle and "
-        "sustained_cycle, checks strict."
+        "sustained_cycle, checks strict; a cycle that fails a check is slowed by the least "
+        "time-scaling factor that passes (bisection, summary.json codesign.<design>."
+        "slowdown), then given its least dwell; the gain compares passing designs only."
     )
     binding = all_stats.binding if not co.passed else ()
     return CodesignResult(
