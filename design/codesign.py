@@ -2383,7 +2383,7 @@ def _continuous(
                     variables=names, base_arm=base_arm,
                 )  # fmt: skip
                 cache[key] = (T, g * span)
-            except (Unreachable, ModelError):
+            except (Unreachable, ModelError, SolverError):  # not traversable, or unsettled
                 cache[key] = (1e3, np.zeros_like(z))
         return cache[key]
 
