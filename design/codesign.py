@@ -599,7 +599,7 @@ class CandidateContext:
             a, b, c = _terms(bare, samples)
             a, b, c = a @ P, b @ P, c @ P
             m = s.size
-            grid = type(samples)(*(getattr(samples, f)[:m] for f in samples.__slots__))
+            grid = samples.take(slice(0, m))
             fine = (a[m:], b[m:], c[m:], samples.dphi[m:], samples.ddphi[m:])
             legs.append(_Leg(s, np.diff(s), grid, a[:m], b[:m], c[:m], fine_s, fine))
         return cls(

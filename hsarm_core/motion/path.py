@@ -98,6 +98,10 @@ class PathSamples:
     def size(self) -> int:
         return int(self.s.size)
 
+    def take(self, index: Any) -> PathSamples:
+        """The samples at ``index`` (an index array, a mask or a slice)."""
+        return PathSamples(*(getattr(self, f)[index] for f in PathSamples.__slots__))
+
 
 def sample_path(
     arm: Arm, path: PathFunction, s: np.ndarray, coordinates: Coordinates = "joint"

@@ -734,8 +734,8 @@ def _prepare(
     inner = (s[:-1, None] + delta[:, None] * frac[None, :-1]).reshape(-1)
     points = sample_path(arm, path, np.append(inner, s[-1]), coordinates)
     chk_index = (seg_chk * CHECK_DENSITY + np.tile(np.arange(frac.size), N)).astype(np.intp)
-    grid_path = _take(points, np.arange(0, points.size, CHECK_DENSITY))
-    chk = _take(points, chk_index)
+    grid_path = points.take(np.arange(0, points.size, CHECK_DENSITY))
+    chk = points.take(chk_index)
     grid_terms = chk_terms = None
     if with_dynamics:
         grid_terms, chk_terms = _path_terms(arm, points, dynamics, chk_index)
@@ -754,10 +754,6 @@ def _prepare(
         points,
         chk_index,
     )
-
-
-def _take(p: PathSamples, index: np.ndarray) -> PathSamples:
-    return PathSamples(*(getattr(p, f)[index] for f in PathSamples.__slots__))
 
 
 def _path_terms(
