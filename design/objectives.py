@@ -37,7 +37,7 @@ import functools
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, ClassVar, Literal
+from typing import Any, ClassVar, Literal, get_args
 
 import casadi as ca
 import numpy as np
@@ -970,6 +970,13 @@ def _first_frequency_2x2(H: InertiaEntries, k: Sequence[Any]) -> Any:
     return B.sqrt(lam) / (2.0 * math.pi)
 
 
+#: Which joints are flexible in the natural-frequency bound: every joint, all but the
+#: base (joint 1 held rigid), or joints 2-3 alone (the study key
+#: ``constraints.natural_frequency_modes``, hsarm/study.py, lists the same).
+FrequencyModes = Literal["all", "without_base", "joints_2_3"]
+FREQUENCY_MODES: tuple[str, ...] = get_args(FrequencyModes)
+
+
 @dataclass(frozen=True)
 class NaturalFrequencyLimit(ConstraintSpec):
     """First natural frequency of the arm ``>= min_frequency_hz``.
@@ -1014,17 +1021,17 @@ class NaturalFrequencyLimit(ConstraintSpec):
     kind: ClassVar[str] = "natural_frequency"
     min_frequency_hz: float = 0.0
     stiffness_nm_per_rad: tuple[float, ...] = ()
-    modes: Literal["all", "without_base", "joints_2_3"] = "all"
+    modes: FrequencyModes = "all"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.min_frequency_hz) and self.min_frequency_hz > 0):
             raise ModelError(
                 f"natural_frequency.min_frequency_hz: must be > 0, got {self.min_frequency_hz!r}"
             )
-        if self.modes not in ("all", "without_base", "joints_2_3"):
+        if self.modes not in FREQUENCY_MODES:
+            choices = ", ".join(repr(m) for m in FREQUENCY_MODES)
             raise ModelError(
-                "natural_frequency.modes: expected 'all', 'without_base' or 'joints_2_3', "
-                f"got {self.modes!r}"
+                f"natural_frequency.modes: expected one of {choices}, got {self.modes!r}"
             )
         k = tuple(float(v) for v in self.stiffness_nm_per_rad)
         if self.modes != "joints_2_3" and k:

@@ -225,3 +225,15 @@ def test_bad_input_is_one_line(setup):
     )
     with pytest.raises(ModelError, match="l2 is a decision variable"):
         arm_frequency_model(setup.arm, free, stiffness=pb.arm_frequency.stiffness, payload_kg=1.0)
+
+
+def test_the_study_schema_offers_the_modes_the_constraint_knows():
+    """hsarm/study.py spells the modes out (the schema imports no design code); they
+    must be design.objectives.FREQUENCY_MODES, in the same order."""
+    from typing import get_args
+
+    from design.objectives import FREQUENCY_MODES
+    from hsarm.study import ConstraintsSpec
+
+    annotation = ConstraintsSpec.model_fields["natural_frequency_modes"].annotation
+    assert get_args(annotation) == FREQUENCY_MODES
