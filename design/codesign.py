@@ -1225,7 +1225,7 @@ def _failed_design(
         _moving_mass(ctx, options),
         (),
         (chk,),
-        (f"{name} j{joint}",),
+        (f"{name} j{joint}" if joint else f"{name} (the chosen joints together)",),
         tuple(ctx.settings.joints),
     )
 
@@ -1233,7 +1233,9 @@ def _failed_design(
 def _unreachable_joint(
     ctx: CandidateContext, hw: tuple[JointHardware, ...], keep: np.ndarray | None
 ) -> int:
-    """The first joint (1-based) whose rows alone (with the fixed joints') admit no motion."""
+    """The first joint (1-based) whose rows alone (with the fixed joints') admit no motion,
+    or 0 if none does alone (the chosen joints' limits together stop it, or a leg too
+    slow to count: ``MAX_LEG_S``)."""
     for j in ctx.settings.joints if keep is None else np.nonzero(keep)[0]:
         only = np.zeros(len(hw), dtype=bool)
         only[j] = True
@@ -1242,7 +1244,7 @@ def _unreachable_joint(
                 _time_leg(ctx, leg, hw, only)
         except Unreachable:
             return int(j) + 1
-    return int(ctx.settings.joints[0]) + 1
+    return 0
 
 
 def least_slowdown(
@@ -1383,14 +1385,15 @@ def evaluate_candidate(
         for leg, t in zip(ctx.legs, timings):
             if _leg_duration(leg, t) > MAX_LEG_S:  # a near-stop on the path: no design
                 raise Unreachable(0, f"a leg slower than {MAX_LEG_S:g} s")
-    except Unreachable:
+    except Unreachable as exc:
         j = _unreachable_joint(ctx, hw, None)
+        what = "the joint's limits" if j else "the chosen joints' limits together"
         return _failed_design(
             ctx,
             options,
             "path_unreachable",
             j,
-            "the joint's limits admit no motion on the cycle's path",
+            f"{what} admit no motion on the cycle's path ({exc.what})",
         )
     dt = TRACE_PERIOD
     allowed = [_allowed_rise(h.motor, ctx.cycle.ambient_c) for h in hw]
