@@ -40,6 +40,7 @@ __all__ = [
     "fmin",
     "interp",
     "is_casadi",
+    "ldl",
     "mat_mul",
     "mat_vec",
     "mul",
@@ -256,6 +257,37 @@ def mat_vec(A: Mat, v: Vec) -> Vec:
 
 def transpose(A: Mat) -> Mat:
     return tuple(zip(*A, strict=True))
+
+
+def ldl(entry: Any, n: int) -> tuple[list[list[Any]], list[Any]]:
+    """``A = L D L^T`` of a symmetric ``n x n`` matrix, without pivoting, on any scalars.
+
+    ``entry(i, j)`` gives ``A_ij`` for ``j <= i`` (the lower triangle: floats, NumPy
+    arrays of a batch, CasADi expressions). ``D_j = A_jj - sum_k L_jk^2 D_k`` and
+    ``L_ij = (A_ij - sum_k L_ik L_jk D_k) / D_j`` (Featherstone 2008, section 6.5). The
+    one factorisation of the symbolic SPD solve (:func:`hsarm_core.casadi_tools.spd_solve`)
+    and of the natural-frequency pivots (:func:`hsarm_core.stiffness.frequency_margins`).
+
+    Returns
+    -------
+    L : list of lists
+        Strictly lower entries ``L[i][j]`` (``j < i``; the rest ``None``).
+    D : list
+        The pivots ``D_j``.
+    """
+    L: list[list[Any]] = [[None] * n for _ in range(n)]
+    D: list[Any] = [None] * n
+    for j in range(n):
+        s = entry(j, j)
+        for k in range(j):
+            s = s - L[j][k] * L[j][k] * D[k]
+        D[j] = s
+        for i in range(j + 1, n):
+            t = entry(i, j)
+            for k in range(j):
+                t = t - L[i][k] * L[j][k] * D[k]
+            L[i][j] = t / s
+    return L, D
 
 
 def const_mat(a: np.ndarray) -> Mat:

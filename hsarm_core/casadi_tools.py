@@ -22,6 +22,8 @@ from typing import Any
 
 import casadi as ca
 
+from .backend import ldl
+
 __all__ = [
     "DEFAULT_COMPILER",
     "DEFAULT_FLAGS",
@@ -148,18 +150,7 @@ def spd_solve(A: Any, b: Any) -> Any:
     [0.5, 0.0]
     """
     n = A.shape[0]
-    L = [[None] * n for _ in range(n)]
-    D: list[Any] = [None] * n
-    for j in range(n):
-        s = A[j, j]
-        for k in range(j):
-            s = s - L[j][k] * L[j][k] * D[k]
-        D[j] = s
-        for i in range(j + 1, n):
-            t = A[i, j]
-            for k in range(j):
-                t = t - L[i][k] * L[j][k] * D[k]
-            L[i][j] = t / s
+    L, D = ldl(lambda i, j: A[i, j], n)
     y: list[Any] = []
     for i in range(n):
         t = b[i]

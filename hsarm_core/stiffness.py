@@ -1225,18 +1225,4 @@ def frequency_margins(
         a = -w2 * m
         return stiffness[i] + a if i == j else a
 
-    A = [[entry(i, j) for j in range(n)] for i in range(n)]
-    # LDL^T, row by row: L_ij = (A_ij - sum_k L_ik L_jk D_k) / D_j, D_i = A_ii - sum_k L_ik^2 D_k
-    Lm: list[list[Any]] = [[0.0] * n for _ in range(n)]
-    D: list[Any] = []
-    for i in range(n):
-        for j in range(i):
-            acc = A[i][j]
-            for k in range(j):
-                acc = acc - Lm[i][k] * Lm[j][k] * D[k]
-            Lm[i][j] = acc / D[j]
-        d = A[i][i]
-        for k in range(i):
-            d = d - Lm[i][k] * Lm[i][k] * D[k]
-        D.append(d)
-    return D
+    return B.ldl(entry, n)[1]
