@@ -84,6 +84,15 @@ from hsarm_core.motion.cycle import (
 from hsarm_core.motion.envelope import envelope_constraints, motor_torque_at
 from hsarm_core.motion.path import sample_path
 from hsarm_core.motion.reachability import Unreachable, solve_reachability
+from hsarm_core.motion.smoothing import (
+    SmoothedTrajectory,
+    averaged_law,
+    drive_mode_window,
+    law_integral,
+    link_side_inertia,
+    plan_law,
+    two_mass_frequencies,
+)
 from hsarm_core.motion.thermal import sustained_cycle, thermal_cycle
 from hsarm_core.motion.time_optimal import path_grid
 from hsarm_core.validate.reference import DEFAULT_MAX_WINDING_C
@@ -185,6 +194,15 @@ class CodesignSettings:
         current, the drive's repeated and momentary peak torque scaled by ``1 - h`` in
         the time-optimal program); the checks stay against the full limits. Default 0:
         the plan rides the limits exactly, as the source's time-optimal moves do.
+    smoothing : 'drive_mode' or float
+        The moving-average window each leg's time-optimal time law is filtered over
+        before it is run (:mod:`hsarm_core.motion.smoothing`, [biagiotti2012]_): a
+        number [s], or ``'drive_mode'``, per candidate the period of its lowest drive
+        mode at the pick point (the rotor against the link through the drive's K1,
+        :func:`~hsarm_core.motion.smoothing.two_mass_frequencies`), so the motion's
+        switches leave that mode unexcited. Default 0: the bang-bang plan as it is
+        (which rings a compliant drive train: in closed loop the drive's torque then
+        oversteps the peak the plan keeps).
     """
 
     joints: tuple[int, ...] = (0, 1, 2)
@@ -204,8 +222,16 @@ class CodesignSettings:
     batch: int = 64
     max_evaluations: int = 20000
     torque_headroom: float = 0.0
+    smoothing: str | float = 0.0
 
     def __post_init__(self) -> None:
+        if isinstance(self.smoothing, str):
+            if self.smoothing != "drive_mode":
+                raise ModelError(
+                    f"smoothing: expected 'drive_mode' or a window in s, got {self.smoothing!r}"
+                )
+        elif not (math.isfinite(float(self.smoothing)) and float(self.smoothing) >= 0):
+            raise ModelError(f"smoothing: expected a window >= 0 s, got {self.smoothing!r}")
         if not 0.0 <= self.torque_headroom < 1.0:
             raise ModelError(
                 f"torque_headroom: expected a fraction in [0, 1), got {self.torque_headroom!r}"
@@ -537,6 +563,7 @@ class CandidateContext:
     P_inv: np.ndarray
     hold_pick: np.ndarray
     hold_place: np.ndarray
+    link_inertia: np.ndarray
     parameters: Mapping[str, float] = field(default_factory=dict)
     moving_mass_kg: float = 0.0
 
@@ -614,6 +641,7 @@ class CandidateContext:
             P_inv=np.linalg.inv(P),
             hold_pick=legs[0].c[0].copy(),
             hold_place=legs[-1].c[0].copy() if len(legs) > 1 else legs[0].c[-1].copy(),
+            link_inertia=link_side_inertia(carried, geo.q_start),
             parameters=dict(parameters or {}),
             moving_mass_kg=float(moving_mass_kg),
         )
@@ -636,6 +664,14 @@ class CandidateContext:
                 dac=base.dac,
             )
         return tuple(hw)
+
+
+def smoothing_window(ctx: CandidateContext, hw: Sequence[JointHardware]) -> float:
+    """The moving-average window [s] of ``hw``'s legs (``settings.smoothing``)."""
+    sm = ctx.settings.smoothing
+    if isinstance(sm, str):  # 'drive_mode'
+        return drive_mode_window(two_mass_frequencies(ctx.link_inertia, hw))
+    return float(sm)
 
 
 def _terms(arm: Arm, p: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -917,18 +953,21 @@ def _leg_duration(leg: _Leg, t: _LegTiming) -> float:
         return float(np.sum(2.0 * leg.delta / (sq[:-1] + sq[1:])))
 
 
-def _sample_leg(leg: _Leg, t: _LegTiming, dt: float, t0: float) -> tuple[np.ndarray, ...]:
-    """The leg's actuator-space terms and s_dot, s_ddot at the samples in [t0, t0 + T)."""
+def _sample_leg(
+    leg: _Leg, t: _LegTiming, dt: float, t0: float, window: float = 0.0
+) -> tuple[np.ndarray, ...]:
+    """The leg's actuator-space terms and s_dot, s_ddot at the samples in [t0, t0 + T +
+    window): the grid timing's time law averaged over ``window``
+    (:func:`~hsarm_core.motion.smoothing.averaged_law`; 0: as planned)."""
     sq = np.sqrt(np.maximum(t.x, 0.0))
     times = np.concatenate([[0.0], np.cumsum(2.0 * leg.delta / (sq[:-1] + sq[1:]))])
     k0 = math.ceil(t0 / dt - 1e-9)
-    k1 = math.ceil((t0 + times[-1]) / dt - 1e-9)
+    k1 = math.ceil((t0 + times[-1] + window) / dt - 1e-9)
     tt = dt * np.arange(k0, k1) - t0
-    i = np.clip(np.searchsorted(times, tt, side="right") - 1, 0, leg.delta.size - 1)
-    tau = tt - times[i]
-    u = t.u[i]
-    sd = sq[i] + u * tau
-    s = np.clip(leg.s[i] + sq[i] * tau + 0.5 * u * tau**2, 0.0, 1.0)
+    integral = law_integral(leg.s, sq, t.u, times)
+    s, sd, u = averaged_law(
+        lambda tq: plan_law(leg.s, sq, t.u, times, integral, tq), tt, window
+    )
     # linear interpolation of the fine tables
     fs = leg.fine_s
     k = np.clip(np.searchsorted(fs, s, side="right") - 1, 0, fs.size - 2)
@@ -942,23 +981,25 @@ def _trace(
     timings: Sequence[_LegTiming],
     hw: tuple[JointHardware, ...],
     dt: float = TRACE_PERIOD,
+    window: float = 0.0,
 ) -> _Trace:
-    """Motor torque, drive torque, speed, current and voltage over the cycle (moves and
-    the cycle's dwells), every ``dt``; as :func:`hsarm_core.motion.motor_torque_trace`."""
+    """Motor torque, drive torque, speed, current and voltage over the cycle (moves, each
+    smoothed over ``window``, and the cycle's dwells), every ``dt``; as
+    :func:`hsarm_core.motion.motor_torque_trace`."""
     D = np.array([h.reflected_inertia for h in hw])
     N = np.array([h.ratio for h in hw])
     parts_act, parts_qd, parts_dd = [], [], []
     t0 = 0.0
     half = len(timings) // 2
     for k, (leg, t) in enumerate(zip(ctx.legs, timings)):
-        a, b, c, dphi, ddphi, u, sd = _sample_leg(leg, t, dt, t0)
+        a, b, c, dphi, ddphi, u, sd = _sample_leg(leg, t, dt, t0, window)
         x = sd**2
         phidd = dphi * u[:, None] + ddphi * x[:, None]
         act = a * u[:, None] + b * x[:, None] + c + D * phidd
         parts_act.append(act)
         parts_qd.append(dphi * sd[:, None])
         parts_dd.append(phidd)
-        t0 += t.duration
+        t0 += t.duration + window
         if k + 1 in (half, len(timings)) and ctx.cycle.dwell > 0:
             hold = ctx.hold_place if k + 1 == half else ctx.hold_pick
             m = math.ceil((t0 + ctx.cycle.dwell) / dt - 1e-9) - math.ceil(t0 / dt - 1e-9)
@@ -1349,10 +1390,13 @@ def evaluate_candidate(
 ) -> DrivetrainDesign:
     """One candidate: the time-optimal cycle on the grid, its sustained period, the checks.
 
-    A cycle that fails a check is slowed, as an engineer running it would: time-scaled
-    by the least factor ``k >= 1`` at which it passes (:func:`least_slowdown`, bisection
-    to ``SLOWDOWN_RTOL``), the least dwell on top of the slowed cycle; sustained
-    ``= k T_moves + dwells + least dwell``. A design passing at ``k = 1`` is unchanged.
+    Each leg's time law is run through the moving average of ``settings.smoothing``
+    (:func:`smoothing_window`; the leg lasts the window longer). A cycle that fails a
+    check is slowed, as an engineer running it would: each leg's plan time-scaled by the
+    least factor ``k >= 1`` at which it passes (:func:`least_slowdown`, bisection to
+    ``SLOWDOWN_RTOL``), then smoothed, the least dwell on top of the slowed cycle;
+    sustained ``= k T_moves + windows + dwells + least dwell``. A design passing at
+    ``k = 1`` is unchanged.
 
     Parameters
     ----------
@@ -1397,11 +1441,13 @@ def evaluate_candidate(
         )
     dt = TRACE_PERIOD
     allowed = [_allowed_rise(h.motor, ctx.cycle.ambient_c) for h in hw]
+    window = smoothing_window(ctx, hw)
 
     def run(k: float) -> tuple[bool, tuple[Any, ...]]:
-        # the cycle k times slower (the dwells of the cycle itself kept), its least
-        # dwell at the pick point and the checks
-        tr = _trace(ctx, timings if k == 1.0 else [_slowed_timing(t, k) for t in timings], hw, dt)
+        # the cycle k times slower (the dwells of the cycle itself kept), each leg then
+        # smoothed over the window, its least dwell at the pick point and the checks
+        slowed = timings if k == 1.0 else [_slowed_timing(t, k) for t in timings]
+        tr = _trace(ctx, slowed, hw, dt, window)
         dwell = 0.0
         limiting: list[str] = []
         for j, h in enumerate(hw):
@@ -2151,11 +2197,12 @@ def verify_design(
 ) -> DrivetrainDesign:
     """A candidate re-timed by the project's peer: :func:`hsarm_core.motion.standard_cycle`
     (the limits checked at 20 points per segment and tightened) and
-    :func:`hsarm_core.motion.sustained_cycle`; the checks strict (no grid tolerance) on
-    its trajectory sampled every 1 ms, the sustained dwell at the pick point. A cycle
-    that fails is slowed by the least factor that passes, as in
-    :func:`evaluate_candidate` (each leg's trajectory retimed, the dwells kept);
-    ``slowdown`` fixes the factor instead."""
+    :func:`hsarm_core.motion.sustained_cycle`, each leg smoothed over the candidate's
+    window (:func:`smoothing_window`, :func:`hsarm_core.motion.smooth_time_law`); the
+    checks strict (no grid tolerance) on its trajectory sampled every 1 ms, the
+    sustained dwell at the pick point. A cycle that fails is slowed by the least factor
+    that passes, as in :func:`evaluate_candidate` (each leg's plan retimed and smoothed
+    again, the dwells kept); ``slowdown`` fixes the factor instead."""
     from hsarm_core.dynamics import joint_to_actuator
     from hsarm_core.hardware import apply_hardware
 
@@ -2169,6 +2216,7 @@ def verify_design(
             hardware=planning_hardware(hw, ctx.settings.torque_headroom),
             payload_kg=ctx.settings.payload_kg,
             corner_radius=spec.corner_radius, dwell=spec.dwell, n_grid=int(n_grid or ctx.settings.n_grid),
+            smoothing=smoothing_window(ctx, hw),
         )  # fmt: skip
     except ModelError as exc:
         return _failed_design(
@@ -2239,18 +2287,37 @@ def verify_design(
 
 
 def slowed_cycle_trajectory(timing: Any, k: float) -> Any:
-    """The standard cycle's trajectory with each leg run ``k`` times slower
-    (:meth:`hsarm_core.Trajectory.retimed`: speeds / k, accelerations / k^2) and the
-    cycle's dwells kept; ``k = 1``: the cycle's own trajectory."""
+    """The standard cycle's trajectory with each leg run ``k`` times slower and the
+    cycle's dwells kept; ``k = 1``: the cycle's own trajectory. A smoothed leg's plan is
+    slowed before its moving average (:func:`_slowed_moves`: the window stays the
+    drive's period); a plan run as it is, retimed
+    (:meth:`hsarm_core.Trajectory.retimed`: speeds / k, accelerations / k^2)."""
     if k == 1.0:
         return timing.trajectory
     from hsarm_core.motion.cycle import concatenate_moves
 
-    pieces = [
-        p if isinstance(p, float) else p.to_trajectory().retimed(p.duration * k)
-        for p in timing._pieces()
-    ]
+    moves = iter(_slowed_moves(timing, k))
+    pieces = []
+    for p in timing._pieces():
+        if isinstance(p, float):
+            pieces.append(p)
+            continue
+        move, factor = next(moves)
+        tr = move.to_trajectory()
+        pieces.append(tr if factor == 1.0 else tr.retimed(tr.duration * factor))
     return concatenate_moves(pieces, "standard_cycle")
+
+
+def _slowed_moves(timing: Any, k: float) -> list[tuple[Any, float]]:
+    """Each leg's motion as run ``k`` times slower, as ``(motion, factor)``: a smoothed
+    leg with its plan slowed by ``k`` before the moving average (``factor`` 1), a plan
+    run as it is with ``factor = k`` (to be retimed by it)."""
+    if timing.smoothed:
+        return [
+            (SmoothedTrajectory(m.base, m.window, m.slowdown * k, m.max_ratio), 1.0)
+            for m in timing.smoothed
+        ]
+    return [(leg, k) for leg in timing.legs]
 
 
 def _speed_report(
@@ -2262,20 +2329,23 @@ def _speed_report(
     ``"drive_input_speed j1"``, ``"voltage j2"``, ``"motor_current j1"``), and the
     joint's speed caps at the output: the motor's maximum speed, the drive's maximum
     input speed, each over the ratio, and the no-load speed at the amplifier's output
-    voltage (back EMF ``motor.voltage(0, w)`` = ``V_max``). The speeds of a cycle run
-    ``slowdown`` times slower are the time-optimal cycle's over it."""
+    voltage (back EMF ``motor.voltage(0, w)`` = ``V_max``). The speeds are those of the
+    cycle as run ``slowdown`` times slower (:func:`_slowed_moves`)."""
     from hsarm_core.dynamics import joint_to_actuator
 
     arm = timing.arm
     zero = joint_to_actuator(arm, np.zeros(arm.n_joints))
     best: dict[int, list[Any]] = {j: [0.0, 0.0, ""] for j in joints}
-    for leg in timing.legs:
-        t = np.arange(0.0, leg.duration, TRACE_PERIOD)
+    for leg, (move, factor) in zip(timing.legs, _slowed_moves(timing, slowdown)):
+        t = np.arange(0.0, move.duration, TRACE_PERIOD)
         if t.size == 0:
             continue
-        _, qd, _ = leg.evaluate(t)
+        _, qd, _ = move.evaluate(t)
+        qd = qd / factor
         phid = joint_to_actuator(arm, qd) - zero
-        seg = np.clip(np.searchsorted(leg.times, t, side="right") - 1, 0, len(leg.active) - 1)
+        # the plan's active limit on the path segment the motion is on
+        s = move.parameter(t)[0]
+        seg = np.clip(np.searchsorted(leg.grid, s, side="right") - 1, 0, len(leg.active) - 1)
         for j in joints:
             i = int(np.argmax(np.abs(phid[:, j])))
             v = float(abs(phid[i, j]))
@@ -2299,8 +2369,8 @@ def _speed_report(
         out.append(
             {
                 "joint": j + 1,
-                "peak_actuator_deg_s": best[j][0] * deg / slowdown,
-                "peak_dh_deg_s": best[j][1] * deg / slowdown,
+                "peak_actuator_deg_s": best[j][0] * deg,
+                "peak_dh_deg_s": best[j][1] * deg,
                 "active_limit_at_peak": best[j][2],
                 "speed_caps_deg_s": {k: float(v) for k, v in caps.items()},
                 "lowest_cap": low,

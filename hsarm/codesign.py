@@ -289,6 +289,9 @@ def engine_settings(
         "amplifiers": _union(c.amplifiers for c in candidates),
         "ambient_c": motion.cycle.ambient_c,
         "torque_headroom": float(cd.torque_headroom),
+        "smoothing": motion.smoothing
+        if isinstance(motion.smoothing, str)
+        else float(motion.smoothing),
     }
     fields = {f.name for f in dataclasses.fields(settings_type)}
     return settings_type(**{k: v for k, v in kwargs.items() if k in fields})
@@ -455,7 +458,7 @@ def cycle_move(
     timing = standard_cycle(
         arm, c["start_m"], c["direction"], hardware=plan, payload_kg=c["payload_kg"],
         corner_radius=1e-3 * c["corner_radius_mm"], dwell=c["dwell_s"],
-        n_grid=cd.n_grid or motion.n_grid, **limits,
+        n_grid=cd.n_grid or motion.n_grid, smoothing=motion.smoothing, **limits,
     )  # fmt: skip
     k = float(slowdown) if slowdown is not None and math.isfinite(slowdown) else 1.0
     traj = timing.trajectory if k == 1.0 else engine_module().slowed_cycle_trajectory(timing, k)
@@ -466,9 +469,17 @@ def cycle_move(
         extra = f" + {dwell:.3f} s sustained dwell at the pick point"
     except HardwareLimitExceeded as exc:
         dwell, extra = 0.0, f" (no dwell sustains it: {exc})"
+    window = timing.smoothing_window
+    why = ", the period of the lowest drive mode" if motion.smoothing == "drive_mode" else ""
+    smoothed = (
+        f" (each leg's time law averaged over {1e3 * window:.1f} ms{why}, "
+        "hsarm_core.motion.smooth_time_law)"
+        if window > 0
+        else ""
+    )
     note = (
-        f"the standard cycle on the co-designed arm, time-optimal with {c['payload_kg']:g} kg, "
-        f"{timing.cycle_time:.3f} s"
+        f"the standard cycle on the co-designed arm, time-optimal with {c['payload_kg']:g} kg"
+        f"{smoothed}, {timing.cycle_time:.3f} s"
         + (f", run {k:.4g} x slower ({traj.duration:.3f} s) to pass its checks" if k != 1.0 else "")
         + extra
     )

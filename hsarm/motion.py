@@ -31,7 +31,17 @@ TRACE_PERIOD = 1e-3
 
 #: What the numbers of ``motion`` are (summary.json's ``metadata.motion``).
 MOTION_METADATA: dict[str, dict[str, str]] = {
-    "cycle_time_s": {"unit": "s", "label": "the cycle's time-optimal period: moves + dwells"},
+    "cycle_time_s": {
+        "unit": "s",
+        "label": "the cycle's period: its time-optimal moves (each smoothed over "
+        "smoothing_window_s if motion.smoothing is set) + dwells",
+    },
+    "smoothing_window_s": {
+        "unit": "s",
+        "label": "the moving average each leg's time law runs through (0: none); a leg's "
+        "plan_duration_s is its time-optimal plan's, smoothed_slowdown the factor the plan "
+        "is run slower by so the smoothed motion keeps every limit",
+    },
     "sustained_cycle_time_s": {
         "unit": "s",
         "label": "the shortest period the motors sustain indefinitely (RMS torque, winding "
@@ -104,7 +114,7 @@ def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str
         corner_radius=1e-3 * c.corner_radius_mm,
         n_grid=spec.n_grid,
     )
-    timing = prep.time(hardware=hardware, dwell=c.dwell_s, **limits)
+    timing = prep.time(hardware=hardware, dwell=c.dwell_s, smoothing=spec.smoothing, **limits)
     limiting: list[dict[str, Any]] = [
         {
             "phase": "move",
@@ -124,12 +134,24 @@ def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str
             {
                 "name": name,
                 "length_mm": 1e3 * poly.length,
-                "duration_s": leg.duration,
+                "duration_s": move.duration,
                 "converged": leg.converged,
                 "max_ratio": leg.max_ratio,
+                **(
+                    {
+                        "plan_duration_s": leg.duration,
+                        "smoothed_slowdown": move.slowdown,
+                        "smoothed_max_ratio": move.max_ratio,
+                    }
+                    if move is not leg
+                    else {}
+                ),
             }
-            for name, poly, leg in zip(timing.leg_names, timing.polylines, timing.legs)
+            for name, poly, leg, move in zip(
+                timing.leg_names, timing.polylines, timing.legs, timing.moves
+            )
         ],
+        "smoothing_window_s": timing.smoothing_window,
         "limit_shares": timing.limit_shares(),
     }
     try:
@@ -242,15 +264,16 @@ def _trace(
     names = sorted({name for c in curves for name in c})
     sd_max = {name: np.full(t.size, np.nan) for name in names}
     t0, half = 0.0, len(timing.legs) // 2
-    for k, (name, leg, curve) in enumerate(zip(timing.leg_names, timing.legs, curves)):
-        sel = (t >= t0) & (t <= t0 + leg.duration)
-        s, sd, _ = leg.parameter(t[sel] - t0)
+    legs = zip(timing.leg_names, timing.legs, timing.moves, curves)
+    for k, (name, leg, move, curve) in enumerate(legs):
+        sel = (t >= t0) & (t <= t0 + move.duration)
+        s, sd, _ = move.parameter(t[sel] - t0)
         leg_col[sel], s_col[sel], sd_col[sel] = name, s, sd
         seg = np.clip(np.searchsorted(leg.grid, s, side="right") - 1, 0, len(leg.active) - 1)
         active[sel] = np.asarray(leg.active, dtype=object)[seg]
         for limit, values in curve.items():
             sd_max[limit][sel] = np.interp(s, leg.grid, values)
-        t0 += leg.duration + (timing.dwell if k + 1 in (half, len(timing.legs)) else 0.0)
+        t0 += move.duration + (timing.dwell if k + 1 in (half, len(timing.legs)) else 0.0)
     cols |= {"leg": leg_col, "s": s_col, "sd_1_s": sd_col, "active": active}
     for limit in names:
         cols[f"sd_max_{limit}_1_s"] = sd_max[limit]
@@ -290,6 +313,7 @@ def cycle_summary(
             "tool_orientation": "tool z pointing down, tool x along base x",
             "joint_limits": spec.joint_limits,
             "n_grid": spec.n_grid,
+            "smoothing": spec.smoothing,
             "ambient_c": c.ambient_c,
         },
         "error": None,

@@ -536,6 +536,16 @@ class MotionSpec(_Model):
         "speed and acceleration limits (Table 6.1)",
     )
     n_grid: Annotated[int, Field(ge=10, le=2000)] = 100
+    smoothing: Literal["drive_mode"] | Annotated[float, Field(ge=0.0, le=1.0)] = Field(
+        default=0.0,
+        description="the moving-average window [s] each leg's time-optimal time law is "
+        "filtered over before it is run (jerk-limited, the path kept, every limit checked "
+        "again and the leg slowed where it must be: hsarm_core.motion.smooth_time_law): "
+        "for the cycle timed here, the co-design's engine and verification and its "
+        "validated cycle. 'drive_mode': the period of the lowest drive mode (rotor against "
+        "link through the drive's K1) at the pick point, which the filter then leaves "
+        "unexcited (per candidate in the co-design). Default 0: the bang-bang plan as it is",
+    )
 
 
 PartChoice = Literal["all"] | list[str]

@@ -119,6 +119,15 @@ motion:
   cycle: {kind: standard, start_m: [0.40, -0.1525, -0.10], direction: [0, 1, 0], payload_kg: 1.0, dwell_s: 0.0, corner_radius_mm: 12.5}
   joint_limits: envelope
   n_grid: 100
+  # Each leg's time-optimal time law runs through a moving average as long as the period
+  # of the design's lowest drive mode (rotor against link through the drive's K1, about
+  # 26 Hz here), in the engine, the verification, this section and the validated cycle
+  # (hsarm_core.motion.smooth_time_law [biagiotti2012]). Why: the bang-bang plan steps
+  # the motor torque at every switch, and the compliant drives ring: in closed loop the
+  # co-designed arm's drives then reached 164/120/120 N m against their 113/96/96 N m
+  # repeated peak, with a plan that kept them. Smoothed, every closed-loop check passes;
+  # it costs the window and the slow-down the averaged plan needs to keep its limits.
+  smoothing: drive_mode
 
 codesign:
   joints: [1, 2, 3]
@@ -140,10 +149,10 @@ codesign:
     amplifiers: [servo_drive_400v_5a]
   compare: sequential
   validate_cycle: true
-  # torque_headroom (default 0, the plan on the peak limits) is left at 0: tried at 0.3
-  # (the plan's drive peaks at 0.7x their limits), the closed loop still exceeded the
-  # drives' repeated peak torque on joints 1-3 (122/150/126 against 96/113/96 N m), so
-  # the excess is not a fraction of the plan a headroom absorbs.
+  # The plan keeps 5 % of the peak torque limits free for the feedback (the checks stay
+  # at the full limits): with the smoothed plan riding them, the PID's correction alone
+  # took joint 3's drive 0.5 % over its repeated peak torque in closed loop.
+  torque_headroom: 0.05
 
 validation:
   payload_kg: 1.0

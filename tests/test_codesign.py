@@ -67,6 +67,26 @@ def context(five_bar, catalog, thesis_setup):
     )
 
 
+def test_smoothed_candidate_timing_agrees_with_the_standard_cycle_peer(context):
+    """With each leg's time law averaged over the drive mode's period, the engine (its
+    trace, slowed by its least passing factor) and hsarm_core.motion.standard_cycle +
+    smooth_time_law (the averaged plan slowed until it keeps every limit, strict) run the
+    same cycle: the window is the same, the cycle times within the engine's tolerance."""
+    from design.codesign import smoothing_window
+
+    ctx = dataclasses.replace(context, settings=CodesignSettings(smoothing="drive_mode"))
+    opts = [_opt(GOLD, "hd_csg_25_100")] * 3
+    window = smoothing_window(ctx, ctx.hardware(opts))
+    assert 0.01 < window < 0.1
+    fast = evaluate_candidate(ctx, opts)
+    peer = verify_design(ctx, opts)
+    plain = evaluate_candidate(context, opts)
+    assert fast.passed and peer.passed
+    # the engine's cycle: the plan + a window per leg; then slowed to pass its checks
+    assert fast.cycle_time_s == pytest.approx(plain.cycle_time_s + 2 * window, rel=1e-9)
+    assert fast.slowed_cycle_time_s == pytest.approx(peer.slowed_cycle_time_s, rel=0.03)
+
+
 def test_drive_at_ratio_interpolates_between_the_sold_ratios(catalog):
     sold = catalog.harmonic_drive("hd_csg_25_100")
     assert drive_at_ratio(catalog, "hd_csg_25_100", 100.0) == sold
@@ -220,8 +240,9 @@ def _one_joint_context(catalog, hardware, inertia, distance, n):
     leg = _Leg(s, np.diff(s), path, a, zero, zero, s, (a, zero, zero, distance * one, zero))
     return CandidateContext(
         arm=None, carried=None, cycle=CycleSpec(), catalog=catalog,
-        settings=CodesignSettings(joints=(0,)), base_hardware=(hardware,), legs=(leg,),
-        P=np.eye(1), P_inv=np.eye(1), hold_pick=np.zeros(1), hold_place=np.zeros(1),
+        settings=CodesignSettings(joints=(0,), smoothing=0.0), base_hardware=(hardware,),
+        legs=(leg,), P=np.eye(1), P_inv=np.eye(1), hold_pick=np.zeros(1),
+        hold_place=np.zeros(1), link_inertia=np.full(1, float(inertia)),
     )  # fmt: skip
 
 

@@ -6,6 +6,7 @@ between passing designs."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -37,10 +38,11 @@ def catalog():
     return load_catalog()
 
 
-def _inertia_context(catalog, hardware, inertia, distance, n=101):
+def _inertia_context(catalog, hardware, inertia, distance, n=101, window=0.0):
     """One joint turning a constant inertia [kg m^2] through ``distance`` [rad] rest to
     rest, no gravity, no velocity terms (``tau = inertia phi''``, ``phi = distance s``),
-    with the fine table the trace reads (``DENSITY`` points per segment)."""
+    with the fine table the trace reads (``DENSITY`` points per segment); the plan run
+    as it is (``window`` 0: the closed forms are of the bang-bang law) or smoothed."""
     s = np.linspace(0.0, 1.0, n)
     r = np.arange(DENSITY) / DENSITY
     fs = np.append((s[:-1, None] + np.diff(s)[:, None] * r).ravel(), s[-1])
@@ -60,8 +62,9 @@ def _inertia_context(catalog, hardware, inertia, distance, n=101):
     leg = _Leg(s, np.diff(s), path, a, zero, zero, fs, fine)
     return CandidateContext(
         arm=None, carried=None, cycle=CycleSpec(), catalog=catalog,
-        settings=CodesignSettings(joints=(0,)), base_hardware=(hardware,), legs=(leg,),
-        P=np.eye(1), P_inv=np.eye(1), hold_pick=np.zeros(1), hold_place=np.zeros(1),
+        settings=CodesignSettings(joints=(0,), smoothing=window), base_hardware=(hardware,),
+        legs=(leg,), P=np.eye(1), P_inv=np.eye(1), hold_pick=np.zeros(1),
+        hold_place=np.zeros(1), link_inertia=np.full(1, float(inertia)),
     )  # fmt: skip
 
 
@@ -161,6 +164,13 @@ def test_the_sequential_parts_run_the_cycle_only_slowed():
     fast = verify_design(ctx, opts, slowdown=1.0)
     assert not fast.passed
     assert any(c["name"] == "drive_average_torque" for c in fast.failed)
+    # the same plan smoothed over the drive mode's period passes at full speed: the
+    # average's cube mean is set by the bang-bang law's torque spikes
+    smooth = verify_design(
+        dataclasses.replace(ctx, settings=CodesignSettings(smoothing="drive_mode")), opts
+    )
+    assert smooth.slowdown == 1.0
+    assert not any(c["name"] == "drive_average_torque" for c in smooth.failed)
     d = verify_design(ctx, opts)
     assert d.passed and d.slowdown > 1.0
     assert any(f.startswith("drive_average_torque") for f in d.slowdown_forced_by)

@@ -10,6 +10,8 @@
 * :mod:`.time_optimal` -- :func:`time_optimal`, the problem put together and checked
   between grid points; :func:`prepare_path` -> :class:`PreparedPath`, a path sampled
   with its dynamics once and timed under many limits and hardware sets.
+* :mod:`.smoothing` -- a time-optimal time law through a moving-average filter:
+  jerk-limited, the path kept, the drives' modes left unexcited [biagiotti2012]_.
 * :mod:`.moves` -- minimum-time point-to-point moves on the joint line and on the
   straight tool line (closed-form IK, the branch continuous with the start).
 * :mod:`.thermal` -- a move repeated with a dwell: RMS torque, winding temperature, the
@@ -48,6 +50,11 @@ from .envelope import (
 from .moves import ik_branch, time_optimal_line, time_optimal_move, tool_line_path
 from .path import COORDINATES, JointLine, PathSamples, sample_path
 from .result import TimeOptimalTrajectory
+from .smoothing import (
+    SmoothedTrajectory,
+    drive_mode_frequencies,
+    smooth_time_law,
+)
 from .thermal import ThermalCycle, motor_torque_trace, sustained_cycle, thermal_cycle
 from .time_optimal import PreparedPath, prepare_path, time_optimal
 
@@ -70,6 +77,7 @@ __all__ = [
     "PreparedPath",
     "Rows",
     "ShaftSpeedLimit",
+    "SmoothedTrajectory",
     "ThermalCycle",
     "TimeOptimalTrajectory",
     "ToolPolyline",
@@ -77,6 +85,7 @@ __all__ = [
     "VelocityLimit",
     "VoltageLimit",
     "concatenate_moves",
+    "drive_mode_frequencies",
     "drive_efficiency",
     "envelope_constraints",
     "ik_branch",
@@ -85,6 +94,7 @@ __all__ = [
     "prepare_path",
     "prepare_standard_cycle",
     "sample_path",
+    "smooth_time_law",
     "standard_cycle",
     "standard_cycle_corners",
     "standard_cycle_path",

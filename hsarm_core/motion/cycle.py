@@ -43,7 +43,13 @@ from ..trajectory import Trajectory
 from ..validators import check_positive, check_shape
 from .moves import IK_SAMPLES, ik_branch
 from .result import TimeOptimalTrajectory
-from .time_optimal import PreparedPath, _constraints, _prepare, _time
+from .smoothing import (
+    SmoothedTrajectory,
+    drive_mode_frequencies,
+    drive_mode_window,
+    smooth_time_law,
+)
+from .time_optimal import BOUND_TOLERANCE, PreparedPath, _constraints, _prepare, _time
 
 __all__ = [
     "STANDARD_ACROSS",
@@ -364,8 +370,14 @@ class CycleTiming:
     polylines : tuple of ToolPolyline
         The tool path of each leg.
     legs : tuple of TimeOptimalTrajectory
+        Each leg's time-optimal plan.
+    smoothed : tuple of SmoothedTrajectory
+        With a smoothing window, each leg's plan through the moving-average filter
+        (:func:`~hsarm_core.motion.smooth_time_law`): the motion the cycle runs; empty
+        without one (the plans are run as they are).
     trajectory : Trajectory
-        The whole cycle: the legs with the dwells, from the pick point back to it.
+        The whole cycle: the legs (smoothed, if they are) with the dwells, from the pick
+        point back to it.
     """
 
     arm: Arm
@@ -377,13 +389,24 @@ class CycleTiming:
     leg_names: tuple[str, ...]
     polylines: tuple[ToolPolyline, ...]
     legs: tuple[TimeOptimalTrajectory, ...]
+    smoothed: tuple[SmoothedTrajectory, ...] = ()
     _trajectory: Trajectory | None = field(default=None, init=False, repr=False)
 
-    def _pieces(self) -> list[TimeOptimalTrajectory | float]:
+    @property
+    def moves(self) -> tuple[TimeOptimalTrajectory | SmoothedTrajectory, ...]:
+        """The legs as they are run: :attr:`smoothed` if any, else :attr:`legs`."""
+        return self.smoothed or self.legs
+
+    @property
+    def smoothing_window(self) -> float:
+        """The moving average's length [s] (0: the plans run as they are)."""
+        return float(self.smoothed[0].window) if self.smoothed else 0.0
+
+    def _pieces(self) -> list[TimeOptimalTrajectory | SmoothedTrajectory | float]:
         """The legs with the dwells after the way out and after the way back."""
-        pieces: list[TimeOptimalTrajectory | float] = []
+        pieces: list[TimeOptimalTrajectory | SmoothedTrajectory | float] = []
         half = len(self.legs) // 2
-        for k, leg in enumerate(self.legs):
+        for k, leg in enumerate(self.moves):
             pieces.append(leg)
             if k + 1 in (half, len(self.legs)):
                 pieces.append(self.dwell)
@@ -408,8 +431,11 @@ class CycleTiming:
 
     @property
     def converged(self) -> bool:
-        """Every leg's timing holds its limits between the grid points."""
-        return all(leg.converged for leg in self.legs)
+        """Every leg's timing holds its limits between the grid points (and, smoothed,
+        every smoothed leg at its check points)."""
+        return all(leg.converged for leg in self.legs) and all(
+            m.max_ratio <= 1.0 + BOUND_TOLERANCE for m in self.smoothed
+        )
 
     @property
     def path_kind(self) -> str:
@@ -450,6 +476,7 @@ def standard_cycle(
     payload_kg: float = STANDARD_PAYLOAD,
     corner_radius: float = STANDARD_CORNER_RADIUS,
     dwell: float = 0.0,
+    smoothing: float | str = 0.0,
     n_grid: int = 100,
     n_ik: int = IK_SAMPLES,
     q_reference: Any = None,
@@ -482,6 +509,13 @@ def standard_cycle(
         Of the arcs blending the corners; 0 = sharp corners (six rest-to-rest lines).
     dwell : float [s]
         Rest at the place point and at the pick point.
+    smoothing : float [s] or 'drive_mode'
+        The moving-average window each leg's time law is filtered over
+        (:func:`~hsarm_core.motion.smooth_time_law`: jerk-limited, checked against the
+        same limits, slowed where it must be); ``'drive_mode'``: the period of the
+        lowest drive mode at the pick point (:func:`~hsarm_core.motion.drive_mode_frequencies`,
+        needs ``hardware``), so the motion leaves it unexcited; 0 (the default): the
+        time-optimal plans as they are.
     n_grid : int
         Grid points of each leg's timing.
     n_ik : int
@@ -532,7 +566,12 @@ def standard_cycle(
         q_reference=q_reference,
         dynamics=dynamics,
     ).time(
-        hardware=hardware, velocity=velocity, acceleration=acceleration, torque=torque, dwell=dwell
+        hardware=hardware,
+        velocity=velocity,
+        acceleration=acceleration,
+        torque=torque,
+        dwell=dwell,
+        smoothing=smoothing,
     )
 
 
@@ -566,6 +605,7 @@ class PreparedCycle:
         acceleration: Any = None,
         torque: Any = None,
         dwell: float = 0.0,
+        smoothing: float | str = 0.0,
     ) -> CycleTiming:
         """The cycle timed time-optimally under these limits: :func:`standard_cycle`'s
         result for the same arguments, without the IK, the path sampling or the link
@@ -574,10 +614,11 @@ class PreparedCycle:
 
         Parameters
         ----------
-        hardware, velocity, acceleration, torque, dwell
+        hardware, velocity, acceleration, torque, dwell, smoothing
             As :func:`standard_cycle`.
         """
         dwell = check_positive(dwell, "dwell", allow_zero=True)
+        window = self.smoothing_window(smoothing, hardware)
         # the limits checked and built once for all legs (the same arm and coordinates)
         built = _constraints(self.arm, velocity, acceleration, torque, hardware, "joint")
         legs = tuple(
@@ -595,7 +636,36 @@ class PreparedCycle:
             leg_names=g.leg_names,
             polylines=g.polylines,
             legs=legs,
+            smoothed=tuple(
+                smooth_time_law(
+                    leg,
+                    window,
+                    velocity=velocity,
+                    acceleration=acceleration,
+                    torque=torque,
+                    hardware=hardware,
+                )
+                for leg in legs
+            )
+            if window > 0
+            else (),
         )
+
+    def smoothing_window(
+        self, smoothing: float | str, hardware: Sequence[JointHardware] | None
+    ) -> float:
+        """The window [s] a ``smoothing`` argument names (see :func:`standard_cycle`)."""
+        if isinstance(smoothing, str):
+            if smoothing != "drive_mode":
+                raise ModelError(
+                    f"smoothing: expected a window in seconds or 'drive_mode', got {smoothing!r}"
+                )
+            if hardware is None:
+                raise ModelError("smoothing: 'drive_mode' needs the hardware (its drives' modes)")
+            return drive_mode_window(
+                drive_mode_frequencies(self.arm, hardware, self.geometry.q_start)
+            )
+        return check_positive(smoothing, "smoothing", allow_zero=True)
 
 
 def prepare_standard_cycle(

@@ -27,7 +27,7 @@ from ..trajectory import Trajectory, TrajectoryPoint, TrajectorySample
 from ..validators import check_positive
 from .path import PathFunction, sample_path
 
-__all__ = ["TRAJECTORY_DEGREE", "TimeOptimalTrajectory"]
+__all__ = ["TRAJECTORY_DEGREE", "TimeOptimalTrajectory", "path_knots", "piecewise_trajectory"]
 
 #: Degree of the polynomial pieces of :meth:`TimeOptimalTrajectory.to_trajectory`: a
 #: cubic in ``s`` composed with the quadratic ``s(t)``.
@@ -155,8 +155,7 @@ class TimeOptimalTrajectory:
         The knots are the breaks ``x`` of a piecewise-polynomial path (a SciPy
         ``CubicSpline`` or ``PPoly``); a path without them adds none.
         """
-        knots = np.asarray(getattr(self.path, "x", ()), dtype=float).reshape(-1)
-        knots = knots[(knots > 0.0) & (knots < 1.0)]
+        knots = path_knots(self.path)
         k = np.clip(np.searchsorted(self.grid, knots, side="right") - 1, 0, self.sdd.size - 1)
         ds = knots - self.grid[k]
         sd, u = self.sd[k], self.sdd[k]
@@ -197,15 +196,33 @@ class TimeOptimalTrajectory:
         >>> bool(np.allclose(pp.evaluate(t).qd, tr.evaluate(t).qd, atol=1e-9))
         True
         """
-        t = self.knot_times()
-        h = np.diff(t)
-        D = TRAJECTORY_DEGREE
-        nodes = 0.5 * (1.0 - np.cos(np.pi * np.arange(D + 1) / D))  # on [0, 1]
-        times = (t[:-1, None] + h[:, None] * nodes[None, :]).reshape(-1)
-        times[-1] = self.duration
-        q = self.evaluate(np.minimum(times, self.duration)).q.reshape(h.size, D + 1, -1)
-        vander = np.vander(nodes, D + 1, increasing=True)
-        coef = np.linalg.solve(vander, q.transpose(1, 0, 2).reshape(D + 1, -1))
-        coef = coef.reshape(D + 1, h.size, -1).transpose(1, 0, 2)
-        scale = h[:, None] ** -np.arange(D + 1, dtype=float)[None, :]
-        return Trajectory(t, coef * scale[:, :, None], profile)
+        return piecewise_trajectory(
+            lambda t: self.evaluate(t).q, self.knot_times(), TRAJECTORY_DEGREE, profile
+        )
+
+
+def path_knots(path: PathFunction) -> np.ndarray:
+    """The inner breaks ``x`` of a piecewise-polynomial path (a SciPy ``CubicSpline`` or
+    ``PPoly``) in (0, 1); none for a path without them."""
+    knots = np.asarray(getattr(path, "x", ()), dtype=float).reshape(-1)
+    return knots[(knots > 0.0) & (knots < 1.0)]
+
+
+def piecewise_trajectory(
+    positions: Any, t: np.ndarray, degree: int, profile: str
+) -> Trajectory:
+    """A :class:`hsarm_core.Trajectory` whose piece between each pair of the times ``t``
+    is the polynomial of ``degree`` interpolating ``positions(times)`` (shape (m, n)) at
+    ``degree + 1`` Chebyshev-Lobatto times: exact up to rounding for a motion that is
+    such a polynomial there."""
+    h = np.diff(t)
+    D = int(degree)
+    nodes = 0.5 * (1.0 - np.cos(np.pi * np.arange(D + 1) / D))  # on [0, 1]
+    times = (t[:-1, None] + h[:, None] * nodes[None, :]).reshape(-1)
+    times[-1] = t[-1]
+    q = np.asarray(positions(np.minimum(times, t[-1]))).reshape(h.size, D + 1, -1)
+    vander = np.vander(nodes, D + 1, increasing=True)
+    coef = np.linalg.solve(vander, q.transpose(1, 0, 2).reshape(D + 1, -1))
+    coef = coef.reshape(D + 1, h.size, -1).transpose(1, 0, 2)
+    scale = h[:, None] ** -np.arange(D + 1, dtype=float)[None, :]
+    return Trajectory(t, coef * scale[:, :, None], profile)

@@ -1,0 +1,422 @@
+"""A time-optimal time law made jerk-limited: ``s(t)`` through a moving-average filter.
+
+The time-optimal ``s(t)`` of :func:`~hsarm_core.motion.time_optimal` is bang-bang: its
+``s_ddot`` jumps between the limits, so the motor torque the plan asks for steps. A
+drive train that is not rigid (the harmonic drive's torsional spring between the rotor
+and the link) answers a torque step by ringing at its natural frequency, and the spring
+torque then overshoots the plan's, by up to the step itself.
+
+The remedy here is the FIR time-law filter of Biagiotti & Melchiorri [biagiotti2012]_:
+the time law is averaged over a window ``T``,
+
+    s~(t) = (1/T) integral_{t - T}^{t} s(tau) dtau,
+
+with ``s = 0`` before the start and ``s = 1`` after the end. Then
+
+* **the path is unchanged**: ``q(t) = p(s~(t))``, the tool keeps to its line; only the
+  timing changes;
+* **one order smoother**: ``s~_dot = (s(t) - s(t - T)) / T``,
+  ``s~_ddot = (s_dot(t) - s_dot(t - T)) / T`` (continuous) and the jerk
+  ``s~''' = (s_ddot(t) - s_ddot(t - T)) / T`` is bounded by ``2 max|s_ddot| / T``;
+* **the move lasts ``T`` longer**, rest to rest;
+* **the filter's gain** ``|sin(pi f T) / (pi f T)|`` is zero at ``f = 1/T, 2/T, ...``: with
+  ``T`` the period of a drive's natural mode, the command holds nothing at that
+  frequency and the mode is not excited by the motion's switches (the FIR filter's
+  input-shaping property, [biagiotti2012]_; the idea of input shaping, [singer1990]_).
+
+The averaged motion is not time-optimal, and averaging a limit-riding profile can
+overstep a limit that depends on the state nonlinearly (the speed-dependent terms, the
+back EMF). :func:`smooth_time_law` therefore checks the smoothed motion against every
+limit at ``CHECK_DENSITY`` points per piece and, where it oversteps, runs the plan the
+least factor ``k`` slower before filtering (bisection): the window stays ``T`` in real
+time, so its zero stays on the drive's frequency.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..arm import Arm
+from ..errors import ModelError
+from ..hardware import JointHardware
+from ..trajectory import Trajectory, TrajectoryPoint, TrajectorySample
+from ..validators import check_positive
+from .constraints import State
+from .path import PathFunction, sample_path
+from .result import KNOT_GAP, TimeOptimalTrajectory, path_knots, piecewise_trajectory
+from .time_optimal import BOUND_TOLERANCE, CHECK_DENSITY, _constraints, _link_dynamics
+
+__all__ = [
+    "SLOWDOWN_RTOL",
+    "SMOOTHED_DEGREE",
+    "SmoothedTrajectory",
+    "averaged_law",
+    "drive_mode_frequencies",
+    "drive_mode_window",
+    "law_integral",
+    "link_side_inertia",
+    "plan_law",
+    "smooth_time_law",
+    "two_mass_frequencies",
+]
+
+#: Degree of :meth:`SmoothedTrajectory.to_trajectory`'s pieces: a cubic path composed
+#: with the cubic ``s~(t)``.
+SMOOTHED_DEGREE = 9
+#: Relative tolerance of the least slow-down factor's bisection.
+SLOWDOWN_RTOL = 1e-3
+#: Largest slow-down tried before the smoothed motion is declared impossible.
+MAX_SLOWDOWN = 16.0
+#: Bisection steps of the knot-passing times.
+_KNOT_BISECTIONS = 60
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class SmoothedTrajectory:
+    """A time-optimal trajectory run ``slowdown`` times slower, its time law then
+    averaged over ``window`` seconds (see the module notes).
+
+    Attributes
+    ----------
+    base : TimeOptimalTrajectory
+        The time-optimal plan.
+    window : float [s]
+        The moving average's length ``T`` (0: no filter).
+    slowdown : float
+        ``k >= 1``: the plan's time law ``s(t / k)`` is the one filtered.
+    max_ratio : float
+        Largest ``|value| / limit`` of the smoothed motion over its check points (NaN if
+        it was not checked).
+    """
+
+    base: TimeOptimalTrajectory
+    window: float
+    slowdown: float = 1.0
+    max_ratio: float = math.nan
+    _integral: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.base, TimeOptimalTrajectory):
+            raise ModelError(
+                f"base: expected a TimeOptimalTrajectory, got {type(self.base).__name__}"
+            )
+        check_positive(self.window, "window", allow_zero=True)
+        if not (math.isfinite(self.slowdown) and self.slowdown >= 1.0):
+            raise ModelError(f"slowdown: expected a finite factor >= 1, got {self.slowdown!r}")
+        b, k = self.base, self.slowdown
+        integral = law_integral(b.grid, b.sd / k, b.sdd / k**2, k * b.times)
+        object.__setattr__(self, "_integral", integral)
+
+    @property
+    def arm(self) -> Arm:
+        return self.base.arm
+
+    @property
+    def path(self) -> PathFunction:
+        return self.base.path
+
+    @property
+    def coordinates(self) -> str:
+        return self.base.coordinates
+
+    @property
+    def n_joints(self) -> int:
+        return self.base.n_joints
+
+    @property
+    def duration(self) -> float:
+        """``k D + T`` [s]: the plan's duration run ``k`` times slower, plus the window."""
+        return float(self.slowdown * self.base.duration + self.window)
+
+    def _law(self, t: np.ndarray) -> tuple[np.ndarray, ...]:
+        """The slowed plan's ``S = integral s``, ``s``, ``s_dot``, ``s_ddot`` at ``t``."""
+        b, k = self.base, self.slowdown
+        return plan_law(b.grid, b.sd / k, b.sdd / k**2, k * b.times, self._integral, t)
+
+    def parameter(self, t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``s~, s~_dot, s~_ddot`` at the times ``t`` (clamped to [0, duration]), shape (m,)."""
+        tt = np.clip(np.asarray(t, dtype=float).reshape(-1), 0.0, self.duration)
+        return averaged_law(self._law, tt, self.window)
+
+    def jerk(self, t: Any) -> np.ndarray:
+        """``s~'''`` at the times ``t`` [1/s^3], shape (m,): ``(s_ddot(t) - s_ddot(t - T))
+        / T``, a step function (the plan's ``s_ddot`` is constant on each segment)."""
+        tt = np.clip(np.asarray(t, dtype=float).reshape(-1), 0.0, self.duration)
+        if self.window == 0.0:
+            raise ModelError("jerk: unbounded without a window (the plan's s_ddot steps)")
+        return (self._law(tt)[3] - self._law(tt - self.window)[3]) / self.window
+
+    def evaluate(self, t: Any) -> TrajectoryPoint:
+        """Joint positions, velocities and accelerations at the times ``t`` (as
+        :meth:`TimeOptimalTrajectory.evaluate`)."""
+        t_arr = np.asarray(t, dtype=float)
+        if t_arr.ndim > 1:
+            raise ModelError(f"t: expected a scalar or shape (m,), got shape {t_arr.shape}")
+        if not np.all(np.isfinite(t_arr)):
+            raise ModelError(f"t: must be finite, got {t!r}")
+        s, sd, sdd = self.parameter(t_arr)
+        p = sample_path(self.arm, self.path, s, self.coordinates)
+        qd = p.dq * sd[:, None]
+        qdd = p.dq * sdd[:, None] + p.ddq * (sd**2)[:, None]
+        if t_arr.ndim == 0:
+            return TrajectoryPoint(p.q[0], qd[0], qdd[0])
+        return TrajectoryPoint(p.q, qd, qdd)
+
+    def sample(self, dt: float) -> TrajectorySample:
+        """Sample on the grid ``t_k = k dt`` (as :meth:`hsarm_core.Trajectory.sample`)."""
+        dt = check_positive(dt, "dt")
+        steps = int(np.ceil(self.duration / dt - 1e-9)) if self.duration > 0 else 0
+        t = dt * np.arange(steps + 1, dtype=float)
+        p = self.evaluate(t)
+        return TrajectorySample(t, p.q, p.qd, p.qdd)
+
+    def _passing(self, values: np.ndarray) -> np.ndarray:
+        """The times ``s~`` passes ``values`` in (0, 1) (bisection: ``s~`` is increasing)."""
+        lo = np.zeros(values.size)
+        hi = np.full(values.size, self.duration)
+        for _ in range(_KNOT_BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            below = self.parameter(mid)[0] < values
+            lo = np.where(below, mid, lo)
+            hi = np.where(below, hi, mid)
+        return 0.5 * (lo + hi)
+
+    def knot_times(self) -> np.ndarray:
+        """Where ``s~(t)`` or the path changes polynomial piece: the slowed plan's grid
+        times, the same ``T`` later, and the times the path's knots are passed [s]."""
+        grid_t = self.slowdown * self.base.times
+        t = np.concatenate([grid_t, grid_t + self.window, self._passing(path_knots(self.path))])
+        t = np.unique(np.clip(t, 0.0, self.duration))
+        keep = np.concatenate([[True], np.diff(t) > KNOT_GAP * self.duration])
+        t = t[keep]
+        t[-1] = self.duration
+        return t
+
+    def to_trajectory(self, profile: str = "time_optimal_smoothed") -> Trajectory:
+        """The same motion as a :class:`hsarm_core.Trajectory`: between
+        :meth:`knot_times` a cubic path composed with the cubic ``s~(t)`` is a
+        polynomial of degree :data:`SMOOTHED_DEGREE`, interpolated at Chebyshev-Lobatto
+        times (exact up to rounding)."""
+        return piecewise_trajectory(
+            lambda t: self.evaluate(t).q, self.knot_times(), SMOOTHED_DEGREE, profile
+        )
+
+    def check_times(self) -> np.ndarray:
+        """``CHECK_DENSITY`` points on each piece between :meth:`knot_times`, ends
+        included [s]."""
+        t = self.knot_times()
+        frac = np.arange(CHECK_DENSITY) / CHECK_DENSITY
+        inner = (t[:-1, None] + np.diff(t)[:, None] * frac[None, :]).reshape(-1)
+        return np.append(inner, t[-1])
+
+
+def law_integral(grid: np.ndarray, sd: np.ndarray, sdd: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """``S_i = integral_0^{t_i} s dt`` at the grid times of a time law that is quadratic
+    on each segment (``s = s_i + sd_i tau + sdd_i tau^2 / 2``), shape (N + 1,)."""
+    h = np.diff(times)
+    piece = grid[:-1] * h + 0.5 * sd[:-1] * h**2 + sdd * h**3 / 6.0
+    return np.concatenate([[0.0], np.cumsum(piece)])
+
+
+def plan_law(
+    grid: np.ndarray,
+    sd: np.ndarray,
+    sdd: np.ndarray,
+    times: np.ndarray,
+    integral: np.ndarray,
+    t: np.ndarray,
+) -> tuple[np.ndarray, ...]:
+    """``S = integral s``, ``s``, ``s_dot``, ``s_ddot`` of a rest-to-rest time law at the
+    times ``t``: quadratic on each segment (``sd``, ``sdd``, ``times`` at the ``grid``
+    points, :func:`law_integral`'s ``integral``), ``s = 0`` at rest before the start and
+    1 after the end."""
+    D = float(times[-1])
+    tc = np.clip(t, 0.0, D)
+    i = np.clip(np.searchsorted(times, tc, side="right") - 1, 0, sdd.size - 1)
+    tau = tc - times[i]
+    u = sdd[i]
+    moving = (t >= 0.0) & (t <= D)
+    v = np.where(moving, np.maximum(sd[i] + u * tau, 0.0), 0.0)
+    s = np.clip(grid[i] + sd[i] * tau + 0.5 * u * tau**2, 0.0, 1.0)
+    S = integral[i] + grid[i] * tau + 0.5 * sd[i] * tau**2 + u * tau**3 / 6.0
+    return S + np.maximum(t - D, 0.0), s, v, np.where(moving, u, 0.0)
+
+
+def averaged_law(law: Any, t: np.ndarray, window: float) -> tuple[np.ndarray, ...]:
+    """``s~, s~_dot, s~_ddot`` at ``t`` of the time law ``law(t) -> (S, s, s_dot,
+    s_ddot)`` (:func:`plan_law`) averaged over ``window`` seconds: ``(S(t) - S(t - T)) /
+    T``, ``(s(t) - s(t - T)) / T``, ``(s_dot(t) - s_dot(t - T)) / T``; the law itself
+    for ``window = 0``."""
+    _, s1, sd1, sdd1 = law1 = law(t)
+    if window == 0.0:
+        return s1, sd1, sdd1
+    S0, s0, sd0, _ = law(t - window)
+    s = np.clip((law1[0] - S0) / window, 0.0, 1.0)
+    return s, np.maximum((s1 - s0) / window, 0.0), (sd1 - sd0) / window
+
+
+def limit_ratios(
+    traj: SmoothedTrajectory,
+    built: tuple[list[Any], np.ndarray],
+    times: np.ndarray | None = None,
+) -> np.ndarray:
+    """``|value| / limit`` of every limit of ``built`` (:func:`_constraints`' result) at
+    ``times`` (default: :meth:`SmoothedTrajectory.check_times`), shape (m, rows): the
+    torque by the links' inverse dynamics plus the reflected drive inertia, as
+    :func:`~hsarm_core.motion.time_optimal` checks its plans."""
+    constraints, D = built
+    t = traj.check_times() if times is None else times
+    s, sd, sdd = traj.parameter(t)
+    p = sample_path(traj.arm, traj.path, s, traj.coordinates)
+    x = sd**2
+    tau = None
+    if any(c.needs_torque for c in constraints):
+        a, b, c = _link_dynamics(traj.arm, "numpy")(p.q, p.dq, p.ddq)
+        qdd = p.dq * sdd[:, None] + p.ddq * x[:, None]
+        tau = a * sdd[:, None] + b * x[:, None] + c + qdd @ D.T
+    state = State(p, sdd, x, tau, traj.arm.actuator_matrix)
+    return np.concatenate([c.ratio(state) for c in constraints], axis=1)
+
+
+def smooth_time_law(
+    traj: TimeOptimalTrajectory,
+    window: float,
+    *,
+    velocity: Any = None,
+    acceleration: Any = None,
+    torque: Any = None,
+    hardware: Sequence[JointHardware] | None = None,
+) -> SmoothedTrajectory:
+    """``traj``'s time law averaged over ``window`` seconds, run the least factor slower
+    that keeps every limit (see the module notes).
+
+    Parameters
+    ----------
+    traj : TimeOptimalTrajectory
+        The plan (:func:`~hsarm_core.motion.time_optimal`).
+    window : float [s]
+        The moving average's length (e.g. ``1 / f`` of the drive mode to leave
+        unexcited, :func:`drive_mode_frequencies`); 0 returns the plan as it is.
+    velocity, acceleration, torque, hardware
+        The limits the plan was made under (as :func:`~hsarm_core.motion.time_optimal`);
+        the smoothed motion is checked against them.
+
+    Returns
+    -------
+    SmoothedTrajectory
+        With the least ``slowdown`` (to :data:`SLOWDOWN_RTOL`) whose motion keeps every
+        limit to :data:`~hsarm_core.motion.time_optimal.BOUND_TOLERANCE` at its check
+        points (1 if the averaged plan already does), and its ``max_ratio``.
+
+    Raises
+    ------
+    ModelError
+        A negative window, no limits, or a motion no slow-down up to ``MAX_SLOWDOWN``
+        brings within its limits (a limit the resting arm already breaks).
+
+    Examples
+    --------
+    One joint under a constant acceleration bound: the average of a bang-bang law keeps
+    it, so the move just lasts the window longer.
+
+    >>> import numpy as np, hsarm_core as hc
+    >>> from hsarm_core.motion import JointLine, smooth_time_law
+    >>> arm = hc.load_arm("thesis")
+    >>> line = JointLine(np.zeros(6), np.array([1.0, 0, 0, 0, 0, 0]))
+    >>> tr = hc.time_optimal(arm, line, velocity=100.0, acceleration=4.0, n_grid=51)
+    >>> sm = smooth_time_law(tr, 0.05, velocity=100.0, acceleration=4.0)
+    >>> round(sm.duration, 6), sm.slowdown
+    (1.05, 1.0)
+    """
+    window = check_positive(window, "window", allow_zero=True)
+    built = _constraints(
+        traj.arm, velocity, acceleration, torque, hardware, traj.coordinates  # type: ignore[arg-type]
+    )
+
+    def at(k: float) -> SmoothedTrajectory:
+        trial = SmoothedTrajectory(traj, window, k)
+        worst = float(np.max(limit_ratios(trial, built)))
+        return SmoothedTrajectory(traj, window, k, worst)
+
+    best = at(1.0)
+    if best.max_ratio <= 1.0 + BOUND_TOLERANCE:
+        return best
+    lo, hi = 1.0, 1.0
+    while True:
+        hi = min(2.0 * hi, MAX_SLOWDOWN)
+        high = at(hi)
+        if high.max_ratio <= 1.0 + BOUND_TOLERANCE:
+            break
+        if hi >= MAX_SLOWDOWN:
+            raise ModelError(
+                f"window: the smoothed motion oversteps its limits (ratio {high.max_ratio:.4g}) "
+                f"even {MAX_SLOWDOWN:g} x slower"
+            )
+        lo = hi
+    while hi - lo > SLOWDOWN_RTOL * lo:
+        mid = 0.5 * (lo + hi)
+        trial = at(mid)
+        if trial.max_ratio <= 1.0 + BOUND_TOLERANCE:
+            hi, high = mid, trial
+        else:
+            lo = mid
+    return high
+
+
+def two_mass_frequencies(link_inertia: Any, hardware: Sequence[JointHardware]) -> np.ndarray:
+    """Each joint's drive mode [Hz]: the rotor (reflected, ``N^2 J``) against the link
+    side ``J_l`` through the drive's softest slope ``K1``,
+    ``f = sqrt(K1 (1/J_r + 1/J_l)) / 2 pi`` (a two-mass oscillator, the other joints
+    held); ``inf`` for a joint without rotor inertia."""
+    J_l = np.asarray(link_inertia, dtype=float)
+    J_r = np.array([h.reflected_inertia for h in hardware])
+    K = np.array([h.drive.stiffness_k1 for h in hardware])
+    with np.errstate(divide="ignore"):
+        return np.sqrt(K * (1.0 / J_r + 1.0 / J_l)) / (2.0 * np.pi)
+
+
+def link_side_inertia(arm: Arm, q: Any) -> np.ndarray:
+    """The diagonal of the mass matrix without the rotors at ``q``, actuator coordinates
+    [kg m^2], shape (n,): what each drive's output turns with the other joints held."""
+    import dataclasses
+
+    from ..dynamics import mass_matrix
+
+    bare = arm.replace(
+        joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in arm.joints)
+    )
+    P = np.asarray(arm.actuator_matrix, dtype=float)
+    return np.diag(P.T @ mass_matrix(bare, np.asarray(q, dtype=float)) @ P).copy()
+
+
+def drive_mode_frequencies(
+    arm: Arm, hardware: Sequence[JointHardware], q: Any
+) -> np.ndarray:
+    """Each joint's drive mode at ``q`` [Hz] (:func:`two_mass_frequencies` with
+    :func:`link_side_inertia`).
+
+    Parameters
+    ----------
+    arm : Arm
+        The arm as it moves (with its payload).
+    hardware : sequence of JointHardware
+    q : ndarray, shape (n,) [rad]
+
+    Returns
+    -------
+    ndarray, shape (n,) [Hz]
+    """
+    return two_mass_frequencies(link_side_inertia(arm, q), hardware)
+
+
+def drive_mode_window(frequencies: Any) -> float:
+    """The moving-average window that leaves the lowest drive mode unexcited: ``1 /
+    min f`` [s] (0 if no mode is finite)."""
+    f = np.asarray(frequencies, dtype=float)
+    f = f[np.isfinite(f) & (f > 0)]
+    return float(1.0 / f.min()) if f.size else 0.0
