@@ -85,9 +85,10 @@ from hsarm_core.motion.envelope import envelope_constraints, motor_torque_at
 from hsarm_core.motion.path import sample_path
 from hsarm_core.motion.reachability import Unreachable, solve_reachability
 from hsarm_core.motion.smoothing import (
+    SMOOTHING_SPACES,
     SmoothedTrajectory,
     averaged_law,
-    drive_mode_window,
+    drive_mode_windows,
     law_integral,
     link_side_inertia,
     plan_law,
@@ -203,6 +204,17 @@ class CodesignSettings:
         switches leave that mode unexcited. Default 0: the bang-bang plan as it is
         (which rings a compliant drive train: in closed loop the drive's torque then
         oversteps the peak the plan keeps).
+    smoothing_space : {'joint', 'path'}
+        What the window averages: each joint's motion (the trace's torques, speeds and
+        accelerations averaged over it; :class:`hsarm_core.motion.SmoothedTrajectory`
+        with ``space='joint'``) or the time law (the path kept).
+    meet_requirement : bool
+        The parts chosen for the cycle must also pass every check on the design
+        requirement's moves (the ones the sequential parts are sized for,
+        :class:`design.sizing.SizingRequirement`), per joint at the selection's
+        mechanism: an option that fails one is out before its bound is computed (named
+        ``requirement <check>`` in the selection's reasons). Default False: the cycle
+        alone.
     """
 
     joints: tuple[int, ...] = (0, 1, 2)
@@ -223,6 +235,8 @@ class CodesignSettings:
     max_evaluations: int = 20000
     torque_headroom: float = 0.0
     smoothing: str | float = 0.0
+    smoothing_space: str = "joint"
+    meet_requirement: bool = False
 
     def __post_init__(self) -> None:
         if isinstance(self.smoothing, str):
@@ -232,6 +246,9 @@ class CodesignSettings:
                 )
         elif not (math.isfinite(float(self.smoothing)) and float(self.smoothing) >= 0):
             raise ModelError(f"smoothing: expected a window >= 0 s, got {self.smoothing!r}")
+        if self.smoothing_space not in SMOOTHING_SPACES:
+            choices = ", ".join(repr(x) for x in SMOOTHING_SPACES)
+            raise ModelError(f"smoothing_space: expected one of {choices}, got {self.smoothing_space!r}")
         if not 0.0 <= self.torque_headroom < 1.0:
             raise ModelError(
                 f"torque_headroom: expected a fraction in [0, 1), got {self.torque_headroom!r}"
@@ -257,12 +274,13 @@ class CycleSpec:
     dwell: float = 0.0
     corner_radius: float = STANDARD_CORNER_RADIUS
     ambient_c: float = 40.0
+    corner_blend: str = "arc"
 
     @classmethod
     def from_any(cls, cycle: Any) -> CycleSpec:
         """From a CycleSpec, None (the default placement) or a mapping with the study's
         keys (``start_m``, ``direction``, ``payload_kg``, ``dwell_s``,
-        ``corner_radius_mm``, ``ambient_c``)."""
+        ``corner_radius_mm``, ``ambient_c``, ``corner_blend``)."""
         if isinstance(cycle, CycleSpec):
             return cycle
         if cycle is None:
@@ -279,6 +297,7 @@ class CycleSpec:
             dwell=float(cycle.get("dwell_s", d.dwell)),
             corner_radius=1e-3 * float(cycle.get("corner_radius_mm", 1e3 * d.corner_radius)),
             ambient_c=float(cycle.get("ambient_c", d.ambient_c)),
+            corner_blend=str(cycle.get("corner_blend", d.corner_blend)),
         )
 
     def to_summary(self) -> dict[str, Any]:
@@ -289,6 +308,7 @@ class CycleSpec:
             "payload_kg": self.payload_kg,
             "dwell_s": self.dwell,
             "corner_radius_mm": 1e3 * self.corner_radius,
+            "corner_blend": self.corner_blend,
             "ambient_c": self.ambient_c,
         }
 
@@ -607,7 +627,9 @@ class CandidateContext:
         if any(not 0 <= j < arm.n_joints for j in settings.joints):
             raise ModelError(f"joints: expected 0-based joints below {arm.n_joints}")
         payload = settings.payload_kg
-        geo = geometry or standard_cycle_path(arm, spec.start, spec.direction, spec.corner_radius)
+        geo = geometry or standard_cycle_path(
+            arm, spec.start, spec.direction, spec.corner_radius, corner_blend=spec.corner_blend
+        )
         carried = arm.with_payload(payload) if payload > 0 else arm
         bare = carried.replace(
             joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
@@ -666,12 +688,16 @@ class CandidateContext:
         return tuple(hw)
 
 
-def smoothing_window(ctx: CandidateContext, hw: Sequence[JointHardware]) -> float:
-    """The moving-average window [s] of ``hw``'s legs (``settings.smoothing``)."""
+def smoothing_windows(ctx: CandidateContext, hw: Sequence[JointHardware]) -> tuple[float, ...]:
+    """The moving averages [s] of ``hw``'s legs (``settings.smoothing``), in order: for
+    ``'drive_mode'`` the periods of its lowest drive modes
+    (:func:`~hsarm_core.motion.smoothing.drive_mode_windows`, one if the time law is
+    averaged); empty for none."""
     sm = ctx.settings.smoothing
     if isinstance(sm, str):  # 'drive_mode'
-        return drive_mode_window(two_mass_frequencies(ctx.link_inertia, hw))
-    return float(sm)
+        joint = ctx.settings.smoothing_space == "joint"
+        return drive_mode_windows(two_mass_frequencies(ctx.link_inertia, hw), None if joint else 1)
+    return (float(sm),) if float(sm) > 0 else ()
 
 
 def _terms(arm: Arm, p: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -981,25 +1007,44 @@ def _trace(
     timings: Sequence[_LegTiming],
     hw: tuple[JointHardware, ...],
     dt: float = TRACE_PERIOD,
-    window: float = 0.0,
+    windows: Sequence[float] = (),
 ) -> _Trace:
     """Motor torque, drive torque, speed, current and voltage over the cycle (moves, each
-    smoothed over ``window``, and the cycle's dwells), every ``dt``; as
+    smoothed over ``windows`` in turn, and the cycle's dwells), every ``dt``; as
     :func:`hsarm_core.motion.motor_torque_trace`."""
     D = np.array([h.reflected_inertia for h in hw])
     N = np.array([h.ratio for h in hw])
     parts_act, parts_qd, parts_dd = [], [], []
     t0 = 0.0
     half = len(timings) // 2
+    windows = tuple(windows)
+    joint = bool(windows) and ctx.settings.smoothing_space == "joint"
+    if windows and not joint and len(windows) > 1:
+        raise ModelError("smoothing: a cascade of averages needs smoothing_space 'joint'")
     for k, (leg, t) in enumerate(zip(ctx.legs, timings)):
-        a, b, c, dphi, ddphi, u, sd = _sample_leg(leg, t, dt, t0, window)
+        path_window = windows[0] if windows and not joint else 0.0
+        a, b, c, dphi, ddphi, u, sd = _sample_leg(leg, t, dt, t0, path_window)
         x = sd**2
         phidd = dphi * u[:, None] + ddphi * x[:, None]
         act = a * u[:, None] + b * x[:, None] + c + D * phidd
+        qd = dphi * sd[:, None]
+        if joint:
+            end = t0 + t.duration
+            for w in windows:
+                n_out = math.ceil((end + w) / dt - 1e-9) - math.ceil(t0 / dt - 1e-9)
+                act, qd, phidd = (
+                    _moving_average(v, rest, w, dt, n_out)
+                    for v, rest in (
+                        (act, (leg.c[0], leg.c[-1])),
+                        (qd, (0.0 * N, 0.0 * N)),
+                        (phidd, (0.0 * N, 0.0 * N)),
+                    )
+                )
+                end += w
         parts_act.append(act)
-        parts_qd.append(dphi * sd[:, None])
+        parts_qd.append(qd)
         parts_dd.append(phidd)
-        t0 += t.duration + window
+        t0 += t.duration + sum(windows)
         if k + 1 in (half, len(timings)) and ctx.cycle.dwell > 0:
             hold = ctx.hold_place if k + 1 == half else ctx.hold_pick
             m = math.ceil((t0 + ctx.cycle.dwell) / dt - 1e-9) - math.ceil(t0 / dt - 1e-9)
@@ -1011,6 +1056,26 @@ def _trace(
     qd = np.vstack(parts_qd)
     phidd = np.vstack(parts_dd)
     return _motor_trace(ctx, hw, act, qd, phidd, t0)
+
+
+def _moving_average(
+    v: np.ndarray, rest: tuple[np.ndarray, np.ndarray], window: float, dt: float, n_out: int
+) -> np.ndarray:
+    """The samples ``v`` (every ``dt``, shape (m, n)) of a move averaged over the last
+    ``window`` seconds, at rest (``rest``: the values before and after) outside it:
+    ``n_out`` samples from the move's start (the window's share of a sample weighted)."""
+    w = window / dt
+    full = int(math.floor(w))
+    frac = w - full
+    before, after = rest
+    pad = np.concatenate(
+        [np.repeat(before[None], full + 1, axis=0), v, np.repeat(after[None], n_out + 1, axis=0)]
+    )
+    cs = np.concatenate([np.zeros((1, v.shape[1])), np.cumsum(pad, axis=0)])
+    i = np.arange(n_out) + full + 1  # the sample of time t sits at pad[i]
+    # the sum of the full samples in (t - window, t], plus the fraction of the one before
+    out = cs[i + 1] - cs[i + 1 - full] + frac * pad[i - full]
+    return out / w
 
 
 def _motor_trace(
@@ -1391,7 +1456,7 @@ def evaluate_candidate(
     """One candidate: the time-optimal cycle on the grid, its sustained period, the checks.
 
     Each leg's time law is run through the moving average of ``settings.smoothing``
-    (:func:`smoothing_window`; the leg lasts the window longer). A cycle that fails a
+    (:func:`smoothing_windows`; the leg lasts the windows longer). A cycle that fails a
     check is slowed, as an engineer running it would: each leg's plan time-scaled by the
     least factor ``k >= 1`` at which it passes (:func:`least_slowdown`, bisection to
     ``SLOWDOWN_RTOL``), then smoothed, the least dwell on top of the slowed cycle;
@@ -1441,13 +1506,13 @@ def evaluate_candidate(
         )
     dt = TRACE_PERIOD
     allowed = [_allowed_rise(h.motor, ctx.cycle.ambient_c) for h in hw]
-    window = smoothing_window(ctx, hw)
+    windows = smoothing_windows(ctx, hw)
 
     def run(k: float) -> tuple[bool, tuple[Any, ...]]:
         # the cycle k times slower (the dwells of the cycle itself kept), each leg then
         # smoothed over the window, its least dwell at the pick point and the checks
         slowed = timings if k == 1.0 else [_slowed_timing(t, k) for t in timings]
-        tr = _trace(ctx, slowed, hw, dt, window)
+        tr = _trace(ctx, slowed, hw, dt, windows)
         dwell = 0.0
         limiting: list[str] = []
         for j, h in enumerate(hw):
@@ -1558,6 +1623,29 @@ def _relaxed_bound(
     return T, "", T + dwell
 
 
+def requirement_failures(
+    ctx: CandidateContext, requirement: Any, items: Sequence[tuple[int, JointOption]]
+) -> dict[tuple[int, JointOption], tuple[float, str, float]]:
+    """The ``(joint position, option)`` of ``items`` that fail a check on the design
+    requirement's moves (:func:`design.sizing.option_checks` on ``ctx.arm``: the moves
+    as given, the option on its joint), as infinite bounds naming the first failing
+    check (``requirement <check>``); the passing ones are not in the result."""
+    from .sizing import move_terms, option_checks
+
+    if not items:
+        return {}
+    terms = move_terms(ctx.arm, requirement)
+    J = len(ctx.settings.joints)
+    out = {}
+    for jp, o in items:
+        j = ctx.settings.joints[jp]
+        h = ctx.hardware([o] * J)[j]
+        failed = [c for c in option_checks(j, h, terms, requirement) if not c["passed"]]
+        if failed:
+            out[(jp, o)] = (math.inf, f"requirement {failed[0]['name']}", math.inf)
+    return out
+
+
 def _bound_chunk(
     ctx: CandidateContext, items: Sequence[tuple[int, JointOption]]
 ) -> list[tuple[float, str, float]]:
@@ -1604,6 +1692,7 @@ def select_parts(
     map: Callable[..., Iterable[Any]] = map,
     keep_ranked: int = 0,
     bound_cache: dict[tuple[int, JointOption], tuple[float, str, float]] | None = None,
+    requirement: Any = None,
 ) -> tuple[DrivetrainDesign, SelectionStats]:
     """The exact discrete choice: the best combination of per-joint options that passes
     every check, by branch-and-bound (module notes).
@@ -1623,6 +1712,8 @@ def select_parts(
     bound_cache : dict, optional
         ``(joint position, option) -> bound`` shared between selections on the same
         context (filled here).
+    requirement : design.sizing.SizingRequirement, optional
+        Options failing a check on its moves (:func:`requirement_failures`) are out.
 
     Returns
     -------
@@ -1642,6 +1733,8 @@ def select_parts(
     n_candidates = int(np.prod(counts)) if counts else 0
     tasks = [(jp, o) for jp in range(J) for o in per_joint[jp]]
     cache = {} if bound_cache is None else bound_cache
+    if requirement is not None:
+        cache.update(requirement_failures(ctx, requirement, [t for t in tasks if t not in cache]))
     todo = [t for t in tasks if t not in cache]
     cache.update(zip(todo, chunked_map(map, _bound_chunk, ctx, todo, st.batch)))
     results = [cache[t] for t in tasks]
@@ -2198,7 +2291,7 @@ def verify_design(
     """A candidate re-timed by the project's peer: :func:`hsarm_core.motion.standard_cycle`
     (the limits checked at 20 points per segment and tightened) and
     :func:`hsarm_core.motion.sustained_cycle`, each leg smoothed over the candidate's
-    window (:func:`smoothing_window`, :func:`hsarm_core.motion.smooth_time_law`); the
+    windows (:func:`smoothing_windows`, :func:`hsarm_core.motion.smooth_time_law`); the
     checks strict (no grid tolerance) on its trajectory sampled every 1 ms, the
     sustained dwell at the pick point. A cycle that fails is slowed by the least factor
     that passes, as in :func:`evaluate_candidate` (each leg's plan retimed and smoothed
@@ -2216,7 +2309,8 @@ def verify_design(
             hardware=planning_hardware(hw, ctx.settings.torque_headroom),
             payload_kg=ctx.settings.payload_kg,
             corner_radius=spec.corner_radius, dwell=spec.dwell, n_grid=int(n_grid or ctx.settings.n_grid),
-            smoothing=smoothing_window(ctx, hw),
+            smoothing=smoothing_windows(ctx, hw), corner_blend=spec.corner_blend,
+            smoothing_space=ctx.settings.smoothing_space,
         )  # fmt: skip
     except ModelError as exc:
         return _failed_design(
@@ -2314,7 +2408,12 @@ def _slowed_moves(timing: Any, k: float) -> list[tuple[Any, float]]:
     run as it is with ``factor = k`` (to be retimed by it)."""
     if timing.smoothed:
         return [
-            (SmoothedTrajectory(m.base, m.window, m.slowdown * k, m.max_ratio), 1.0)
+            (
+                SmoothedTrajectory(
+                    m.base, m.window, m.slowdown * k, m.max_ratio, m.space, m.cascade
+                ),
+                1.0,
+            )
             for m in timing.smoothed
         ]
     return [(leg, k) for leg in timing.legs]
@@ -2554,13 +2653,29 @@ def codesign(
         parameters = res.parameters
     seq_vals = {n: float(parameters[n]) for n in problem.variable_names}
     ctx_seq = _context(problem, arm, seq_vals, spec, catalog, settings, base_hardware)
+    from .sizing import SizingRequirement, size_parts
+
+    if requirement is None:
+        from hsarm_core.validate import thesis_moves
+
+        requirement = SizingRequirement(
+            thesis_moves(ctx_seq.arm),
+            payload_kg=settings.payload_kg,
+            ambient_c=spec.ambient_c,
+            description="the source's moves (hsarm_core.validate.thesis_moves) at the "
+            "arm's Table 6.1 speed and acceleration limits",
+        )
+    needs = requirement if settings.meet_requirement else None
     J = len(settings.joints)
     seq_opts = joint_options(catalog, settings, settings.sequential_ratios)
     cache: dict[tuple[int, JointOption], tuple[float, str, float]] = {}
     all_grid, all_stats = select_parts(
-        ctx_seq, map=map, keep_ranked=max(1, settings.n_outer), bound_cache=cache
+        ctx_seq, map=map, keep_ranked=max(1, settings.n_outer), bound_cache=cache,
+        requirement=needs,
+    )  # fmt: skip
+    seq_grid, seq_stats = select_parts(
+        ctx_seq, options=[seq_opts] * J, map=map, bound_cache=cache, requirement=needs
     )
-    seq_grid, seq_stats = select_parts(ctx_seq, options=[seq_opts] * J, map=map, bound_cache=cache)
     stats = [seq_stats, all_stats]
     contenders: list[tuple[float, CandidateContext, tuple[JointOption, ...]]] = []
     if all_grid.passed:
@@ -2594,22 +2709,10 @@ def codesign(
         abs(best_mech[1][n] - seq_vals[n]) > 1e-9 * max(1, abs(seq_vals[n])) for n in seq_vals
     ):
         ctx_new = _context(problem, arm, best_mech[1], spec, catalog, settings, base_hardware)
-        new_grid, new_stats = select_parts(ctx_new, map=map)
+        new_grid, new_stats = select_parts(ctx_new, map=map, requirement=needs)
         stats.append(new_stats)
         if new_grid.passed:
             contenders.append((_objective(settings, new_grid), ctx_new, new_grid.options))
-    from .sizing import SizingRequirement, size_parts
-
-    if requirement is None:
-        from hsarm_core.validate import thesis_moves
-
-        requirement = SizingRequirement(
-            thesis_moves(ctx_seq.arm),
-            payload_kg=settings.payload_kg,
-            ambient_c=spec.ambient_c,
-            description="the source's moves (hsarm_core.validate.thesis_moves) at the "
-            "arm's Table 6.1 speed and acceleration limits",
-        )
     sizing = size_parts(
         ctx_seq.arm, catalog, settings, base_hardware, requirement, options=[seq_opts] * J
     )

@@ -258,6 +258,7 @@ def cycle_input(spec: StudySpec) -> dict[str, Any]:
         "payload_kg": float(payload),
         "dwell_s": c.dwell_s,
         "corner_radius_mm": c.corner_radius_mm,
+        "corner_blend": c.corner_blend,
         "ambient_c": c.ambient_c,
     }
 
@@ -292,6 +293,8 @@ def engine_settings(
         "smoothing": motion.smoothing
         if isinstance(motion.smoothing, str)
         else float(motion.smoothing),
+        "smoothing_space": motion.smoothing_space,
+        "meet_requirement": bool(cd.meet_requirement),
     }
     fields = {f.name for f in dataclasses.fields(settings_type)}
     return settings_type(**{k: v for k, v in kwargs.items() if k in fields})
@@ -458,7 +461,8 @@ def cycle_move(
     timing = standard_cycle(
         arm, c["start_m"], c["direction"], hardware=plan, payload_kg=c["payload_kg"],
         corner_radius=1e-3 * c["corner_radius_mm"], dwell=c["dwell_s"],
-        n_grid=cd.n_grid or motion.n_grid, smoothing=motion.smoothing, **limits,
+        n_grid=cd.n_grid or motion.n_grid, smoothing=motion.smoothing,
+        smoothing_space=motion.smoothing_space, corner_blend=c["corner_blend"], **limits,
     )  # fmt: skip
     k = float(slowdown) if slowdown is not None and math.isfinite(slowdown) else 1.0
     traj = timing.trajectory if k == 1.0 else engine_module().slowed_cycle_trajectory(timing, k)
@@ -469,12 +473,18 @@ def cycle_move(
         extra = f" + {dwell:.3f} s sustained dwell at the pick point"
     except HardwareLimitExceeded as exc:
         dwell, extra = 0.0, f" (no dwell sustains it: {exc})"
-    window = timing.smoothing_window
-    why = ", the period of the lowest drive mode" if motion.smoothing == "drive_mode" else ""
+    windows = timing.smoothing_windows
+    n = len(windows)
+    why = (
+        (", the period of the lowest drive mode" if n == 1 else f", the periods of the {n} lowest drive modes")
+        if motion.smoothing == "drive_mode"
+        else ""
+    )  # fmt: skip
+    what = "time law" if motion.smoothing_space == "path" else "joint motion"
     smoothed = (
-        f" (each leg's time law averaged over {1e3 * window:.1f} ms{why}, "
-        "hsarm_core.motion.smooth_time_law)"
-        if window > 0
+        f" (each leg's {what} averaged over {' then '.join(f'{1e3 * w:.1f}' for w in windows)} "
+        f"ms{why}, hsarm_core.motion.smooth_time_law)"
+        if windows
         else ""
     )
     note = (

@@ -38,7 +38,8 @@ MOTION_METADATA: dict[str, dict[str, str]] = {
     },
     "smoothing_window_s": {
         "unit": "s",
-        "label": "the moving average each leg's time law runs through (0: none); a leg's "
+        "label": "what the moving averages each leg runs through add to it, the sum of "
+        "smoothing_windows_s (each average's length, in order; 0 and empty: none); a leg's "
         "plan_duration_s is its time-optimal plan's, smoothed_slowdown the factor the plan "
         "is run slower by so the smoothed motion keeps every limit",
     },
@@ -113,8 +114,15 @@ def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str
         payload_kg=c.payload_kg,
         corner_radius=1e-3 * c.corner_radius_mm,
         n_grid=spec.n_grid,
+        corner_blend=c.corner_blend,
     )
-    timing = prep.time(hardware=hardware, dwell=c.dwell_s, smoothing=spec.smoothing, **limits)
+    timing = prep.time(
+        hardware=hardware,
+        dwell=c.dwell_s,
+        smoothing=spec.smoothing,
+        smoothing_space=spec.smoothing_space,
+        **limits,
+    )
     limiting: list[dict[str, Any]] = [
         {
             "phase": "move",
@@ -142,6 +150,7 @@ def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str
                         "plan_duration_s": leg.duration,
                         "smoothed_slowdown": move.slowdown,
                         "smoothed_max_ratio": move.max_ratio,
+                        "path_deviation_mm": 1e3 * move.path_deviation(),
                     }
                     if move is not leg
                     else {}
@@ -152,6 +161,7 @@ def _timed(arm: hc.Arm, hardware: tuple[Any, ...], spec: MotionSpec) -> dict[str
             )
         ],
         "smoothing_window_s": timing.smoothing_window,
+        "smoothing_windows_s": list(timing.smoothing_windows),
         "limit_shares": timing.limit_shares(),
     }
     try:
@@ -308,12 +318,14 @@ def cycle_summary(
             "payload_kg": c.payload_kg,
             "dwell_s": c.dwell_s,
             "corner_radius_mm": c.corner_radius_mm,
+            "corner_blend": c.corner_blend,
             "path": "rounded" if c.corner_radius_mm > 0 else "sharp",
             "path_note": _cycle_note(c.corner_radius_mm),
             "tool_orientation": "tool z pointing down, tool x along base x",
             "joint_limits": spec.joint_limits,
             "n_grid": spec.n_grid,
             "smoothing": spec.smoothing,
+            "smoothing_space": spec.smoothing_space,
             "ambient_c": c.ambient_c,
         },
         "error": None,

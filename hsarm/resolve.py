@@ -402,7 +402,10 @@ def _check_cycle(spec: StudySpec, base: hc.Arm, problems: _Problems) -> None:
     from hsarm_core.motion import standard_cycle_path
 
     try:
-        standard_cycle_path(base, cycle.start_m, cycle.direction, 1e-3 * cycle.corner_radius_mm)
+        standard_cycle_path(
+            base, cycle.start_m, cycle.direction, 1e-3 * cycle.corner_radius_mm,
+            corner_blend=cycle.corner_blend,
+        )  # fmt: skip
     except ModelError as exc:
         problems.add(("motion", "cycle", "start_m"), _strip_field(str(exc)))
 

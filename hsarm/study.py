@@ -514,6 +514,12 @@ class CycleSpec(_Model):
         default=12.5,
         description="arcs blending the corners [mm]; 0 = sharp corners (a stop at each)",
     )
+    corner_blend: Literal["arc", "clothoid"] = Field(
+        default="arc",
+        description="the rounded corners' curve: circular arcs of corner_radius_mm, or "
+        "clothoid pairs leaving the lines at the same points (curvature continuous, no "
+        "step in the tool's acceleration where a corner meets a line)",
+    )
     ambient_c: float = 40.0
 
     @model_validator(mode="after")
@@ -545,6 +551,13 @@ class MotionSpec(_Model):
         "validated cycle. 'drive_mode': the period of the lowest drive mode (rotor against "
         "link through the drive's K1) at the pick point, which the filter then leaves "
         "unexcited (per candidate in the co-design). Default 0: the bang-bang plan as it is",
+    )
+    smoothing_space: Literal["joint", "path"] = Field(
+        default="joint",
+        description="what the window averages: 'joint', each joint's motion (as a servo "
+        "drive's position-command filter; also the steps the path's geometry makes at "
+        "speed, the tool leaving its path by a little where it turns: "
+        "legs[].path_deviation_mm), or 'path', the time law (the tool kept on its path)",
     )
 
 
@@ -617,6 +630,12 @@ class CodesignSpec(_Model):
         default=True,
         description="validate the co-designed arm in closed loop on the cycle as well as "
         "on the validation moves",
+    )
+    meet_requirement: bool = Field(
+        default=True,
+        description="the parts chosen for the cycle must also pass every check on the "
+        "design requirement's moves, the ones the sequential parts are sized for (the "
+        "study's validation moves as given): the co-designed arm is validated on them too",
     )
     torque_headroom: float = Field(
         default=0.0,

@@ -119,14 +119,19 @@ motion:
   cycle: {kind: standard, start_m: [0.40, -0.1525, -0.10], direction: [0, 1, 0], payload_kg: 1.0, dwell_s: 0.0, corner_radius_mm: 12.5}
   joint_limits: envelope
   n_grid: 100
-  # Each leg's time-optimal time law runs through a moving average as long as the period
+  # Each leg's time-optimal motion runs through a moving average as long as the period
   # of the design's lowest drive mode (rotor against link through the drive's K1, about
-  # 26 Hz here), in the engine, the verification, this section and the validated cycle
-  # (hsarm_core.motion.smooth_time_law [biagiotti2012]). Why: the bang-bang plan steps
-  # the motor torque at every switch, and the compliant drives ring: in closed loop the
-  # co-designed arm's drives then reached 164/120/120 N m against their 113/96/96 N m
-  # repeated peak, with a plan that kept them. Smoothed, every closed-loop check passes;
-  # it costs the window and the slow-down the averaged plan needs to keep its limits.
+  # 30 Hz here), joint by joint, as a servo drive's position-command filter does: in the
+  # engine, the verification, this section and the validated cycle
+  # (hsarm_core.motion.smooth_time_law [biagiotti2012]). Why: the bang-bang plan steps the
+  # motor torques at every switch, and the path's own geometry steps the joint
+  # accelerations where a corner's arc meets a line; the compliant drives rang at both,
+  # and in closed loop the co-designed arm's drives reached 164/120/120 N m against their
+  # 113/96/96 N m repeated peak, with a plan that kept them. Averaging the time law alone
+  # (smoothing_space: path) left the geometric steps (joint 3's drive still rang to 98
+  # against 96 N m; with clothoid corners, which double the peak curvature, to 157 against
+  # 113). Averaged joint by joint, every closed-loop check of the cycle passes; the tool
+  # cuts the corners by about 1 mm (motion.legs[].path_deviation_mm).
   smoothing: drive_mode
 
 codesign:
@@ -149,10 +154,10 @@ codesign:
     amplifiers: [servo_drive_400v_5a]
   compare: sequential
   validate_cycle: true
-  # The plan keeps 5 % of the peak torque limits free for the feedback (the checks stay
-  # at the full limits): with the smoothed plan riding them, the PID's correction alone
-  # took joint 3's drive 0.5 % over its repeated peak torque in closed loop.
-  torque_headroom: 0.05
+  # The co-designed parts must also pass the source's moves (the design requirement the
+  # sequential parts are sized for, checked per joint at each selection's mechanism): the
+  # co-designed arm is validated on them as well.
+  meet_requirement: true
 
 validation:
   payload_kg: 1.0

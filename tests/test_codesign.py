@@ -68,23 +68,29 @@ def context(five_bar, catalog, thesis_setup):
 
 
 def test_smoothed_candidate_timing_agrees_with_the_standard_cycle_peer(context):
-    """With each leg's time law averaged over the drive mode's period, the engine (its
-    trace, slowed by its least passing factor) and hsarm_core.motion.standard_cycle +
-    smooth_time_law (the averaged plan slowed until it keeps every limit, strict) run the
-    same cycle: the window is the same, the cycle times within the engine's tolerance."""
-    from design.codesign import smoothing_window
+    """With each leg's joint motion averaged over the drive mode's period, the engine (its
+    trace averaged, slowed by its least passing factor) and
+    hsarm_core.motion.standard_cycle + smooth_time_law (the averaged plan slowed until it
+    keeps every limit, strict) run the same cycle: the window is the same, the cycle
+    times within the 5 % the plans differ by (test above)."""
+    from design.codesign import smoothing_windows
 
     ctx = dataclasses.replace(context, settings=CodesignSettings(smoothing="drive_mode"))
     opts = [_opt(GOLD, "hd_csg_25_100")] * 3
-    window = smoothing_window(ctx, ctx.hardware(opts))
-    assert 0.01 < window < 0.1
+    windows = smoothing_windows(ctx, ctx.hardware(opts))
+    assert len(windows) == 2 and windows[0] >= windows[1] > 0.01
+    window = sum(windows)
     fast = evaluate_candidate(ctx, opts)
     peer = verify_design(ctx, opts)
     plain = evaluate_candidate(context, opts)
     assert fast.passed and peer.passed
     # the engine's cycle: the plan + a window per leg; then slowed to pass its checks
     assert fast.cycle_time_s == pytest.approx(plain.cycle_time_s + 2 * window, rel=1e-9)
-    assert fast.slowed_cycle_time_s == pytest.approx(peer.slowed_cycle_time_s, rel=0.03)
+    assert fast.slowed_cycle_time_s == pytest.approx(peer.slowed_cycle_time_s, rel=0.05)
+    # the joint trace averaged: its peak speeds no higher than the plan's
+    assert all(
+        f <= p * (1 + 1e-9) for f, p in zip(fast.peak_joint_speed_deg_s, plain.peak_joint_speed_deg_s)
+    )
 
 
 def test_drive_at_ratio_interpolates_between_the_sold_ratios(catalog):
@@ -170,6 +176,46 @@ def test_exact_selection_equals_brute_force_enumeration(context, objective):
     assert stats.n_candidates == 8
     assert stats.n_evaluated + stats.n_pruned == 8
     assert "branch-and-bound" in stats.method
+
+
+def test_the_requirement_filter_equals_brute_force_over_the_passing_options(context):
+    """With a design requirement (a source's move at Table 6.1's limits), the selection
+    equals brute-force enumeration over the options that pass every check on those moves
+    (design.sizing.option_checks, independently here); an option that fails one is out
+    with its reason, before any bound is computed."""
+    from design.codesign import requirement_failures
+    from design.sizing import SizingRequirement, move_terms, option_checks
+    from hsarm_core.validate import thesis_moves
+
+    # the source's forearm move alone (the thesis hardware's D/A cannot command the base
+    # move on joint 1 with these parts at all), 1 s at rest between repetitions
+    moves = [m for m in thesis_moves(context.arm) if m.name == "forearm_240"]
+    req = SizingRequirement(moves, payload_kg=1.0, dwell_s=1.0)
+    per_joint = [
+        [_opt(GOLD, "hd_csg_25_100"), _opt(GOLD, "hd_csg_14_100"), _opt(GOLD, "hd_csg_20_80")],
+        [_opt(GOLD, "hd_csg_25_100"), _opt(GOLD, "hd_csg_17_100")],
+        [_opt(GOLD, "hd_csg_20_100"), _opt(GOLD, "hd_csg_14_50")],
+    ]
+    terms = move_terms(context.arm, req)
+
+    def passes(jp, o):
+        h = context.hardware([o] * 3)[jp]
+        return all(c["passed"] for c in option_checks(jp, h, terms, req))
+
+    kept = [[o for o in opts if passes(jp, o)] for jp, opts in enumerate(per_joint)]
+    assert all(kept) and sum(map(len, kept)) < sum(map(len, per_joint))
+    failures = requirement_failures(
+        context, req, [(jp, o) for jp, opts in enumerate(per_joint) for o in opts]
+    )
+    assert {k for k in failures} == {
+        (jp, o) for jp, opts in enumerate(per_joint) for o in opts if o not in kept[jp]
+    }
+    assert all(r.startswith("requirement ") and T == math.inf for T, r, _ in failures.values())
+    best, stats = select_parts(context, options=per_joint, requirement=req)
+    ref = _brute(context, kept, context.settings)
+    assert best.passed and ref is not None
+    assert best.sustained_cycle_time_s == pytest.approx(ref[0], rel=1e-12)
+    assert best.options == ref[1]
 
 
 def test_no_passing_combination_names_the_binding_check_per_joint(context):

@@ -48,16 +48,18 @@ from design.codesign import (  # noqa: E402
 
 
 def _evaluate(
-    arm: Any, hardware: tuple, cycle: Mapping[str, Any], n_grid: int, options: tuple, mass: float
+    arm: Any, hardware: tuple, cycle: Mapping[str, Any], settings: Any, options: tuple, mass: float
 ) -> DrivetrainDesign:
-    """One candidate: the standard cycle timed on the arm with its hardware."""
+    """One candidate: the standard cycle timed on the arm with its hardware (smoothed as
+    the settings say)."""
     from hsarm_core.motion import standard_cycle, sustained_cycle
 
     try:
         timing = standard_cycle(
             apply_hardware(arm, hardware), cycle["start_m"], cycle["direction"],
             hardware=hardware, payload_kg=cycle["payload_kg"],
-            corner_radius=1e-3 * cycle["corner_radius_mm"], n_grid=n_grid,
+            corner_radius=1e-3 * cycle["corner_radius_mm"], n_grid=settings.n_grid,
+            smoothing=settings.smoothing, smoothing_space=settings.smoothing_space,
         )  # fmt: skip
     except ModelError as exc:  # the hardware cannot move the cycle at all
         check = {"name": "cycle_traversable", "joint": None, "value": 0.0, "limit": 1.0,
@@ -104,7 +106,7 @@ def _codesign(problem, arm, catalog, cycle, settings, *, base_hardware, map=map,
                 hardware.append(tuple(hw))
     n = len(sets)
     designs = list(
-        map(_evaluate, [arm] * n, hardware, [cycle] * n, [settings.n_grid] * n, sets, [mass] * n)
+        map(_evaluate, [arm] * n, hardware, [cycle] * n, [settings] * n, sets, [mass] * n)
     )
     designs = [
         DrivetrainDesign(params, d.options, d.cycle_time_s, d.sustained_cycle_time_s,

@@ -93,6 +93,57 @@ def test_a_polyline_arc_is_tangent_and_a_too_large_radius_is_refused():
         ToolPolyline(poly.corners, 1.5)
 
 
+@pytest.mark.parametrize("phi_deg", [90.0, 45.0, 150.0])
+def test_a_clothoid_corner_is_curvature_continuous_and_leaves_where_the_arc_would(phi_deg):
+    """A symmetric clothoid pair (Euler spirals: curvature linear in arc length) blending
+    two lines at ``phi``: it leaves and rejoins the lines ``r tan(phi / 2)`` from the
+    corner, tangent to them with zero curvature there, its curvature rising linearly
+    to the apex on the bisector and falling back (no step anywhere); its length is
+    arc-length parametrised like the rest of the polyline."""
+    phi = np.radians(phi_deg)
+    r = 0.1
+    corners = np.array([[0.0, 0, 0], [1.0, 0, 0], [1.0 + np.cos(phi), np.sin(phi), 0]])
+    arc, clo = ToolPolyline(corners, r), ToolPolyline(corners, r, "clothoid")
+    n = 200001
+    s = np.linspace(0.0, 1.0, n)
+    p = clo(s)
+    h = clo.length / (n - 1)
+    step = np.linalg.norm(np.diff(p, axis=0), axis=1)
+    assert np.allclose(step, h, rtol=1e-6)
+    k = np.linalg.norm(p[2:] - 2 * p[1:-1] + p[:-2], axis=1) / h**2
+    cut = r * np.tan(phi / 2)
+    w = s[1:-1] * clo.length - (1.0 - cut)  # arc length into the blend
+    blend = (w > 0) & (w < clo.length - 2 * (1.0 - cut))
+    assert np.max(k[~blend]) < 1e-3  # straight outside the blend
+    assert np.max(np.abs(np.diff(k))) < 1e-3 * k.max()  # no step
+    # linear rise to the apex at the middle of the blend, on the bisector
+    total = clo.length - 2 * (1.0 - cut)
+    inside = blend & (w < 0.45 * total)
+    slope = np.polyfit(w[inside], k[inside], 1)
+    assert np.max(np.abs(np.polyval(slope, w[inside]) - k[inside])) < 1e-3 * k.max()
+    apex = clo(np.array([(1.0 - cut + 0.5 * total) / clo.length]))[0]
+    bisector = np.array([np.cos(phi / 2 + np.pi / 2), np.sin(phi / 2 + np.pi / 2), 0.0])
+    off = apex - corners[1]
+    assert abs(off @ np.array([np.cos(phi / 2), np.sin(phi / 2), 0])) < 1e-9
+    assert off @ bisector > 0
+    # the same end points and tangent points as the arc; the ends of the polyline
+    assert np.allclose(clo(np.array([0.0, 1.0])), arc(np.array([0.0, 1.0])), atol=1e-12)
+    assert np.allclose(p[-1], corners[2], atol=1e-12)
+
+
+def test_a_clothoid_cycle_keeps_its_tool_on_the_path_and_a_bad_blend_is_refused(thesis_arm):
+    geo = standard_cycle_path(thesis_arm, START, ACROSS_Y, corner_blend="clothoid")
+    poly = geo.polylines[0]
+    s = np.linspace(0.0, 1.0, 2001)
+    p = _tool(thesis_arm, geo.paths[0], s)
+    assert np.max(np.linalg.norm(p[:, :3, 3] - poly(s), axis=1)) < 2e-6
+    assert np.allclose(p[:, :3, :3], TOOL_DOWN, atol=1e-6)
+    height = p[:, 2, 3] - START[2]
+    assert height.min() > -1e-6 and height.max() == pytest.approx(STANDARD_RISE, abs=1e-6)
+    with pytest.raises(hc.ModelError, match="blend: expected one of 'arc', 'clothoid'"):
+        ToolPolyline(poly.corners, 0.01, "spline")
+
+
 def test_the_cycle_time_is_finite_and_the_sustained_cycle_no_shorter(thesis_arm, hardware):
     from hsarm_core.motion import sustained_cycle
 

@@ -106,7 +106,10 @@ def test_the_cycle_keeps_its_tool_path_and_its_limits(thesis_arm, hardware):
     at the averaged parameter); every limit of the envelope holds at the check points,
     at the least slow-down (a factor a tolerance below it oversteps)."""
     plan = standard_cycle(thesis_arm, START, [0, 1, 0], hardware=hardware)
-    c = standard_cycle(thesis_arm, START, [0, 1, 0], hardware=hardware, smoothing="drive_mode")
+    c = standard_cycle(
+        thesis_arm, START, [0, 1, 0], hardware=hardware, smoothing="drive_mode",
+        smoothing_space="path",
+    )  # fmt: skip
     f = drive_mode_frequencies(c.arm, hardware, c.q_start)
     assert c.smoothing_window == pytest.approx(1.0 / f.min(), rel=1e-12)
     assert c.converged
@@ -118,12 +121,75 @@ def test_the_cycle_keeps_its_tool_path_and_its_limits(thesis_arm, hardware):
         assert np.allclose(m.evaluate(t).q, leg.path(s), atol=1e-12)
         assert m.max_ratio <= 1.0 + BOUND_TOLERANCE
         if m.slowdown > 1.0:
-            below = SmoothedTrajectory(m.base, m.window, m.slowdown * (1 - 2 * SLOWDOWN_RTOL))
+            below = SmoothedTrajectory(
+                m.base, m.window, m.slowdown * (1 - 2 * SLOWDOWN_RTOL), space="path"
+            )
             assert np.max(limit_ratios(below, built)) > 1.0 + BOUND_TOLERANCE
         assert m.duration == pytest.approx(m.slowdown * leg.duration + m.window, rel=1e-12)
     assert c.cycle_time > plan.cycle_time + 2 * c.smoothing_window * (1 - 1e-9)
     # the plan's active limits and the geometry are the plan's
     assert c.active_spans() == plan.active_spans()
+
+
+def test_joint_averaging_leaves_every_joints_acceleration_free_of_the_window_frequency(
+    thesis_arm, hardware
+):
+    """Averaging each joint's motion (space='joint') puts the window's zero on every
+    joint's acceleration, the path's own geometric steps included; averaging the time law
+    (space='path') leaves what the path's curvature does at speed. The joint-averaged
+    motion keeps every limit at its check points and the tool within 2 mm of its
+    path; its to_trajectory is the same motion."""
+    T = 0.03
+    w = 2 * np.pi / T
+    kw = {"hardware": hardware, "smoothing": T}
+    joint = standard_cycle(thesis_arm, START, [0, 1, 0], smoothing_space="joint", **kw)
+    path = standard_cycle(thesis_arm, START, [0, 1, 0], smoothing_space="path", **kw)
+
+    def residual(m):
+        t = np.linspace(0.0, m.duration, 100001)
+        qdd = m.evaluate(t).qdd[:, :3]
+        return np.abs(np.trapezoid(qdd * np.exp(-1j * w * t)[:, None], t, axis=0))
+
+    for mj, mp, leg in zip(joint.smoothed, path.smoothed, joint.legs):
+        rj, rp, r0 = residual(mj), residual(mp), residual(leg)
+        assert np.all(rj < 1e-4 * np.maximum(r0, rp))
+        assert np.max(rp) > 1e3 * np.max(rj)
+        assert mj.max_ratio <= 1.0 + BOUND_TOLERANCE
+        assert 0.0 < mj.path_deviation() < 2e-3
+        pp = mj.to_trajectory()
+        t = np.linspace(0.0, mj.duration, 555)
+        assert np.max(np.abs(pp.evaluate(t).q - mj.evaluate(t).q)) < 1e-9
+        assert np.max(np.abs(pp.evaluate(t).qd - mj.evaluate(t).qd)) < 1e-7
+
+
+def test_a_cascade_of_averages_puts_a_zero_on_each_window_and_matches_quadrature(one_joint):
+    """Two moving averages of the joint motion: the exact polynomial result
+    (``moving_average``) equals the averages by quadrature, the move lasts both windows
+    longer, and each window's frequency is left out of the acceleration; 'drive_mode'
+    averages over the periods of the two lowest drive modes."""
+    from hsarm_core.motion.smoothing import DRIVE_MODE_STAGES, drive_mode_windows
+
+    T1, T2 = 0.05, 0.031
+    sm = smooth_time_law(
+        one_joint, T1, velocity=100.0, acceleration=4.0, space="joint", cascade=(T2,)
+    )
+    assert sm.duration == pytest.approx(1.0 + T1 + T2, abs=1e-12)
+    plan = one_joint.to_trajectory()
+    u = np.linspace(0.0, 1.0, 201)
+    t = np.linspace(0.0, sm.duration, 41)
+    # the double average by quadrature over both windows' offsets at once
+    x = t[:, None, None] - T2 * u[None, :, None] - T1 * u[None, None, :]
+    q = plan.evaluate(x.ravel()).q[:, 0].reshape(x.shape)
+    twice = np.trapezoid(np.trapezoid(q, u, axis=2), u, axis=1)
+    assert np.max(np.abs(sm.evaluate(t).q[:, 0] - twice)) < 1e-6
+    tt = np.linspace(0.0, sm.duration, 200001)
+    qdd = sm.evaluate(tt).qdd[:, 0]
+    for T in (T1, T2):
+        assert abs(np.trapezoid(qdd * np.exp(-2j * np.pi * tt / T), tt)) < 1e-6
+    assert np.max(np.abs(qdd)) <= 4.0 * (1 + 1e-9)
+    assert DRIVE_MODE_STAGES == 2
+    assert drive_mode_windows([40.0, np.inf, 25.0, 50.0]) == pytest.approx((1 / 25, 1 / 40))
+    assert drive_mode_windows([40.0, 25.0], 1) == pytest.approx((1 / 25,))
 
 
 def test_two_mass_frequency_against_an_eigen_solve(thesis_arm, hardware):
@@ -162,3 +228,9 @@ def test_bad_input_gets_one_line_errors(one_joint, thesis_arm, hardware):
         )  # fmt: skip
     with pytest.raises(ModelError, match="unbounded"):
         SmoothedTrajectory(one_joint, 0.0).jerk(0.1)
+    with pytest.raises(ModelError, match="space: expected one of 'path', 'joint'"):
+        SmoothedTrajectory(one_joint, 0.01, space="tool")
+    with pytest.raises(ModelError, match="space='path'"):
+        SmoothedTrajectory(one_joint, 0.01, space="joint").jerk(0.1)
+    with pytest.raises(ModelError, match="cascade: further averages need space='joint'"):
+        SmoothedTrajectory(one_joint, 0.01, cascade=(0.01,))

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 from scipy.interpolate import CubicSpline
+from scipy.special import fresnel
 
 from ..arm import Arm
 from ..errors import ModelError
@@ -46,12 +47,13 @@ from .result import TimeOptimalTrajectory
 from .smoothing import (
     SmoothedTrajectory,
     drive_mode_frequencies,
-    drive_mode_window,
+    drive_mode_windows,
     smooth_time_law,
 )
 from .time_optimal import BOUND_TOLERANCE, PreparedPath, _constraints, _prepare, _time
 
 __all__ = [
+    "CORNER_BLENDS",
     "STANDARD_ACROSS",
     "STANDARD_CORNER_RADIUS",
     "STANDARD_PAYLOAD",
@@ -74,6 +76,8 @@ STANDARD_ACROSS = 0.305
 STANDARD_PAYLOAD = 1.0
 #: Default corner radius [m]: half the rise.
 STANDARD_CORNER_RADIUS = 0.0125
+#: The curves :class:`ToolPolyline` blends a corner with.
+CORNER_BLENDS: tuple[str, ...] = ("arc", "clothoid")
 #: The tool's orientation along the cycle: tool z pointing down, tool x along base x.
 TOOL_DOWN = np.diag([1.0, -1.0, -1.0])
 
@@ -90,6 +94,13 @@ class ToolPolyline:
         Radius of the arcs (tangent to both segments of a corner); 0 keeps the corners
         sharp. The arc at a corner turning by ``phi`` starts ``r tan(phi / 2)`` before
         it, so the radius must leave every segment that much at each rounded end.
+    blend : {'arc', 'clothoid'}
+        The corner's curve. ``'arc'``: the circular arc of ``radius``; its curvature
+        jumps from 0 to ``1 / r`` where it meets the lines. ``'clothoid'``: a symmetric
+        pair of clothoids (Euler spirals: curvature linear in arc length, 0 at the
+        lines, largest at the apex) leaving the lines where the arc would: curvature
+        continuous (G2), so a tool following it at speed has no step in acceleration
+        [meek1992]_.
 
     Calling it, ``polyline(sigma)`` with ``sigma`` in [0, 1] proportional to arc length
     returns the points, shape (M, 3) [m].
@@ -107,6 +118,7 @@ class ToolPolyline:
 
     corners: np.ndarray
     radius: float = 0.0
+    blend: str = "arc"
     _pieces: tuple[tuple[Any, ...], ...] = field(init=False, repr=False)
     _ends: np.ndarray = field(init=False, repr=False)
 
@@ -115,6 +127,9 @@ class ToolPolyline:
         if c.ndim != 2 or c.shape[1] != 3 or c.shape[0] < 2:
             raise ModelError(f"corners: expected shape (K, 3) with K >= 2, got {c.shape}")
         r = check_positive(self.radius, "radius", allow_zero=True)
+        if self.blend not in CORNER_BLENDS:
+            choices = ", ".join(repr(b) for b in CORNER_BLENDS)
+            raise ModelError(f"blend: expected one of {choices}, got {self.blend!r}")
         seg = np.diff(c, axis=0)
         lengths = np.linalg.norm(seg, axis=1)
         if np.any(lengths <= 0):
@@ -143,6 +158,13 @@ class ToolPolyline:
                 phi = math.acos(float(np.clip(u @ v, -1.0, 1.0)))
                 n = v - (u @ v) * u
                 n = n / np.linalg.norm(n)
+                if self.blend == "clothoid":
+                    m = (u @ v) * v - u
+                    m = m / np.linalg.norm(m)
+                    L, A = _clothoid_pair(cut[k + 1], phi)
+                    end = c[k + 1] + cut[k + 1] * v
+                    pieces.append(("clothoid", 2.0 * L, b, u, n, end, v, m, L, A))
+                    continue
                 centre = b + r * n
                 pieces.append(("arc", r * phi, centre, n, u, r, phi))
         ends = np.cumsum([p[1] for p in pieces])
@@ -169,11 +191,42 @@ class ToolPolyline:
             if piece[0] == "line":
                 _, _, a, b = piece
                 out[sel] = a + f * (b - a)
+            elif piece[0] == "clothoid":
+                _, total, a, u, n, b, v, m, L, A = piece
+                w = f[:, 0] * total
+                first = w <= L
+                x, y = _clothoid(np.where(first, w, total - w), A)
+                out[sel] = np.where(
+                    first[:, None],
+                    a + x[:, None] * u + y[:, None] * n,
+                    b - x[:, None] * v + y[:, None] * m,
+                )
             else:
                 _, _, centre, n, u, r, phi = piece
                 th = f * phi
                 out[sel] = centre + r * (-n * np.cos(th) + u * np.sin(th))
         return out
+
+
+def _clothoid(w: np.ndarray, A: float) -> tuple[np.ndarray, np.ndarray]:
+    """The clothoid ``x(w), y(w)`` of parameter ``A`` at arc length ``w`` from its start
+    (tangent angle ``w^2 / (2 A^2)``): Fresnel integrals, ``x = A sqrt(pi) C(w / (A
+    sqrt(pi)))``, ``y = A sqrt(pi) S(...)``."""
+    k = A * math.sqrt(math.pi)
+    S, C = fresnel(np.asarray(w, dtype=float) / k)
+    return k * C, k * S
+
+
+def _clothoid_pair(cut: float, phi: float) -> tuple[float, float]:
+    """Length ``L`` and parameter ``A`` of each clothoid of the symmetric pair that turns
+    by ``phi`` and leaves both lines ``cut`` before their corner: each turns ``phi / 2``
+    (``A^2 = L^2 / phi``); its end lies on the bisector, so the corner is
+    ``x(L) + y(L) tan(phi / 2)`` from its start, linear in ``L``."""
+    theta = 0.5 * phi
+    A1 = 1.0 / math.sqrt(phi)  # L = 1
+    x1, y1 = _clothoid(np.array([1.0]), A1)
+    L = cut / float(x1[0] + y1[0] * math.tan(theta))
+    return L, L / math.sqrt(phi)
 
 
 def standard_cycle_corners(
@@ -267,12 +320,13 @@ def standard_cycle_path(
     corner_radius: float = STANDARD_CORNER_RADIUS,
     n_ik: int = IK_SAMPLES,
     q_reference: Any = None,
+    corner_blend: str = "arc",
 ) -> CyclePath:
     """The standard cycle's legs as tool paths and joint paths (no timing).
 
     Parameters
     ----------
-    arm, start, direction, corner_radius, n_ik, q_reference
+    arm, start, direction, corner_radius, n_ik, q_reference, corner_blend
         As :func:`standard_cycle`.
 
     Raises
@@ -295,7 +349,10 @@ def standard_cycle_path(
     q0 = _start_configuration(arm, pose, q_ref)
     if r > 0:
         names: tuple[str, ...] = ("out", "back")
-        polylines = (ToolPolyline(corners, r), ToolPolyline(corners[::-1], r))
+        polylines = (
+            ToolPolyline(corners, r, corner_blend),
+            ToolPolyline(corners[::-1], r, corner_blend),
+        )
     else:
         names = ("up", "across", "down", "up_back", "across_back", "down_back")
         way = [corners[k : k + 2] for k in range(3)]
@@ -398,9 +455,18 @@ class CycleTiming:
         return self.smoothed or self.legs
 
     @property
+    def smoothing_windows(self) -> tuple[float, ...]:
+        """The moving averages' lengths [s], in the order applied (empty: the plans run
+        as they are)."""
+        if not self.smoothed:
+            return ()
+        m = self.smoothed[0]
+        return (float(m.window), *m.cascade)
+
+    @property
     def smoothing_window(self) -> float:
-        """The moving average's length [s] (0: the plans run as they are)."""
-        return float(self.smoothed[0].window) if self.smoothed else 0.0
+        """What the moving averages add to each leg [s]: their lengths' sum (0: none)."""
+        return float(sum(self.smoothing_windows))
 
     def _pieces(self) -> list[TimeOptimalTrajectory | SmoothedTrajectory | float]:
         """The legs with the dwells after the way out and after the way back."""
@@ -481,6 +547,8 @@ def standard_cycle(
     n_ik: int = IK_SAMPLES,
     q_reference: Any = None,
     dynamics: str = "numpy",
+    corner_blend: str = "arc",
+    smoothing_space: str = "joint",
 ) -> CycleTiming:
     """The standard cycle at ``start`` along ``direction``, timed time-optimally.
 
@@ -509,13 +577,20 @@ def standard_cycle(
         Of the arcs blending the corners; 0 = sharp corners (six rest-to-rest lines).
     dwell : float [s]
         Rest at the place point and at the pick point.
-    smoothing : float [s] or 'drive_mode'
-        The moving-average window each leg's time law is filtered over
+    smoothing : float [s], sequence of float or 'drive_mode'
+        The moving average(s) each leg is filtered over
         (:func:`~hsarm_core.motion.smooth_time_law`: jerk-limited, checked against the
-        same limits, slowed where it must be); ``'drive_mode'``: the period of the
-        lowest drive mode at the pick point (:func:`~hsarm_core.motion.drive_mode_frequencies`,
-        needs ``hardware``), so the motion leaves it unexcited; 0 (the default): the
-        time-optimal plans as they are.
+        same limits, slowed where it must be; several windows cascade, joint space
+        only); ``'drive_mode'``: the periods of the lowest drive modes at the pick point
+        (:func:`~hsarm_core.motion.drive_mode_frequencies`, needs ``hardware``;
+        :data:`~hsarm_core.motion.smoothing.DRIVE_MODE_STAGES` of them averaging the
+        joint motion, one averaging the time law), so the motion leaves them
+        unexcited; 0 (the default): the time-optimal plans as they are.
+    smoothing_space : {'joint', 'path'}
+        What the window averages (:class:`~hsarm_core.motion.SmoothedTrajectory`): each
+        joint's motion (the default; also the steps the path's geometry makes at speed,
+        the tool leaving the path by a little where it turns) or the time law (the tool
+        exactly on its path).
     n_grid : int
         Grid points of each leg's timing.
     n_ik : int
@@ -525,6 +600,10 @@ def standard_cycle(
         middle of the joint ranges).
     dynamics : {'numpy', 'compiled'}
         As :func:`~hsarm_core.motion.time_optimal`.
+    corner_blend : {'arc', 'clothoid'}
+        The curve of the rounded corners (:class:`ToolPolyline`): circular arcs, or
+        clothoid pairs leaving the lines at the same points (curvature continuous: no
+        step in the tool's acceleration where the corner meets a line).
 
     Returns
     -------
@@ -565,6 +644,7 @@ def standard_cycle(
         n_ik=n_ik,
         q_reference=q_reference,
         dynamics=dynamics,
+        corner_blend=corner_blend,
     ).time(
         hardware=hardware,
         velocity=velocity,
@@ -572,6 +652,7 @@ def standard_cycle(
         torque=torque,
         dwell=dwell,
         smoothing=smoothing,
+        smoothing_space=smoothing_space,
     )
 
 
@@ -606,6 +687,7 @@ class PreparedCycle:
         torque: Any = None,
         dwell: float = 0.0,
         smoothing: float | str = 0.0,
+        smoothing_space: str = "joint",
     ) -> CycleTiming:
         """The cycle timed time-optimally under these limits: :func:`standard_cycle`'s
         result for the same arguments, without the IK, the path sampling or the link
@@ -614,11 +696,12 @@ class PreparedCycle:
 
         Parameters
         ----------
-        hardware, velocity, acceleration, torque, dwell, smoothing
+        hardware, velocity, acceleration, torque, dwell, smoothing, smoothing_space
             As :func:`standard_cycle`.
         """
         dwell = check_positive(dwell, "dwell", allow_zero=True)
-        window = self.smoothing_window(smoothing, hardware)
+        windows = self.smoothing_windows(smoothing, hardware, smoothing_space)
+        window, cascade = (windows[0], windows[1:]) if windows else (0.0, ())
         # the limits checked and built once for all legs (the same arm and coordinates)
         built = _constraints(self.arm, velocity, acceleration, torque, hardware, "joint")
         legs = tuple(
@@ -644,6 +727,8 @@ class PreparedCycle:
                     acceleration=acceleration,
                     torque=torque,
                     hardware=hardware,
+                    space=smoothing_space,
+                    cascade=cascade,
                 )
                 for leg in legs
             )
@@ -651,10 +736,14 @@ class PreparedCycle:
             else (),
         )
 
-    def smoothing_window(
-        self, smoothing: float | str, hardware: Sequence[JointHardware] | None
-    ) -> float:
-        """The window [s] a ``smoothing`` argument names (see :func:`standard_cycle`)."""
+    def smoothing_windows(
+        self,
+        smoothing: Any,
+        hardware: Sequence[JointHardware] | None,
+        smoothing_space: str = "joint",
+    ) -> tuple[float, ...]:
+        """The windows [s] a ``smoothing`` argument names (see :func:`standard_cycle`);
+        empty for none."""
         if isinstance(smoothing, str):
             if smoothing != "drive_mode":
                 raise ModelError(
@@ -662,10 +751,14 @@ class PreparedCycle:
                 )
             if hardware is None:
                 raise ModelError("smoothing: 'drive_mode' needs the hardware (its drives' modes)")
-            return drive_mode_window(
-                drive_mode_frequencies(self.arm, hardware, self.geometry.q_start)
+            return drive_mode_windows(
+                drive_mode_frequencies(self.arm, hardware, self.geometry.q_start),
+                None if smoothing_space == "joint" else 1,
             )
-        return check_positive(smoothing, "smoothing", allow_zero=True)
+        if np.ndim(smoothing) == 0:
+            w = check_positive(smoothing, "smoothing", allow_zero=True)
+            return (w,) if w > 0 else ()
+        return tuple(check_positive(float(w), "smoothing") for w in smoothing)
 
 
 def prepare_standard_cycle(
@@ -679,6 +772,7 @@ def prepare_standard_cycle(
     n_ik: int = IK_SAMPLES,
     q_reference: Any = None,
     dynamics: str = "numpy",
+    corner_blend: str = "arc",
 ) -> PreparedCycle:
     """The standard cycle's geometry and dynamics terms, to time it many times.
 
@@ -689,7 +783,7 @@ def prepare_standard_cycle(
 
     Parameters
     ----------
-    arm, start, direction, payload_kg, corner_radius, n_grid, n_ik, q_reference, dynamics
+    arm, start, direction, payload_kg, corner_radius, n_grid, n_ik, q_reference, dynamics, corner_blend
         As :func:`standard_cycle`.
 
     Returns
@@ -714,7 +808,9 @@ def prepare_standard_cycle(
     True
     """
     payload_kg = check_positive(payload_kg, "payload_kg", allow_zero=True)
-    geometry = standard_cycle_path(arm, start, direction, corner_radius, n_ik, q_reference)
+    geometry = standard_cycle_path(
+        arm, start, direction, corner_radius, n_ik, q_reference, corner_blend
+    )
     carried = arm.with_payload(payload_kg) if payload_kg > 0 else arm
     legs = tuple(_prepare(carried, p, n_grid, "joint", dynamics, None) for p in geometry.paths)
     return PreparedCycle(geometry, carried, payload_kg, legs)

@@ -34,6 +34,7 @@ time, so its zero stays on the drive's frequency.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -47,24 +48,30 @@ from ..hardware import JointHardware
 from ..trajectory import Trajectory, TrajectoryPoint, TrajectorySample
 from ..validators import check_positive
 from .constraints import State
-from .path import PathFunction, sample_path
+from ..dynamics import joint_to_actuator
+from .path import PathFunction, PathSamples, sample_path
 from .result import KNOT_GAP, TimeOptimalTrajectory, path_knots, piecewise_trajectory
 from .time_optimal import BOUND_TOLERANCE, CHECK_DENSITY, _constraints, _link_dynamics
 
 __all__ = [
     "SLOWDOWN_RTOL",
     "SMOOTHED_DEGREE",
+    "SMOOTHING_SPACES",
     "SmoothedTrajectory",
     "averaged_law",
     "drive_mode_frequencies",
     "drive_mode_window",
+    "drive_mode_windows",
     "law_integral",
+    "moving_average",
     "link_side_inertia",
     "plan_law",
     "smooth_time_law",
     "two_mass_frequencies",
 ]
 
+#: What :class:`SmoothedTrajectory` may average: the time law or the joints' motion.
+SMOOTHING_SPACES: tuple[str, ...] = ("path", "joint")
 #: Degree of :meth:`SmoothedTrajectory.to_trajectory`'s pieces: a cubic path composed
 #: with the cubic ``s~(t)``.
 SMOOTHED_DEGREE = 9
@@ -92,13 +99,28 @@ class SmoothedTrajectory:
     max_ratio : float
         Largest ``|value| / limit`` of the smoothed motion over its check points (NaN if
         it was not checked).
+    space : {'path', 'joint'}
+        What is averaged. ``'path'``: the time law ``s(t)``, the motion ``p(s~(t))``
+        on the path (see the module notes). ``'joint'``: each joint's motion ``q(t)``
+        (as a servo drive's position-command filter does): every joint acceleration is
+        then an average of the plan's over the window, including the steps the path's
+        own geometry makes at speed (a curvature step where a line meets an arc), which
+        the time law cannot smooth; the tool leaves the path by a little where it turns
+        (:meth:`path_deviation`).
+    cascade : tuple of float [s]
+        With ``space='joint'``, further moving averages after the first (each puts its
+        own zero in the motion's spectrum, at ``1 / T_k``; the move lasts their sum
+        longer too).
     """
 
     base: TimeOptimalTrajectory
     window: float
     slowdown: float = 1.0
     max_ratio: float = math.nan
+    space: str = "path"
+    cascade: tuple[float, ...] = ()
     _integral: np.ndarray = field(init=False, repr=False)
+    _filtered: Trajectory | None = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.base, TimeOptimalTrajectory):
@@ -108,9 +130,24 @@ class SmoothedTrajectory:
         check_positive(self.window, "window", allow_zero=True)
         if not (math.isfinite(self.slowdown) and self.slowdown >= 1.0):
             raise ModelError(f"slowdown: expected a finite factor >= 1, got {self.slowdown!r}")
+        if self.space not in SMOOTHING_SPACES:
+            choices = ", ".join(repr(x) for x in SMOOTHING_SPACES)
+            raise ModelError(f"space: expected one of {choices}, got {self.space!r}")
+        cascade = tuple(check_positive(float(w), "cascade") for w in self.cascade)
+        if cascade and self.space != "joint":
+            raise ModelError("cascade: further averages need space='joint'")
+        object.__setattr__(self, "cascade", cascade)
         b, k = self.base, self.slowdown
         integral = law_integral(b.grid, b.sd / k, b.sdd / k**2, k * b.times)
         object.__setattr__(self, "_integral", integral)
+        filtered = None
+        if self.space == "joint":
+            filtered = b.to_trajectory()
+            if k != 1.0:
+                filtered = filtered.retimed(k * filtered.duration)
+            for w in (self.window, *cascade):
+                filtered = moving_average(filtered, w)
+        object.__setattr__(self, "_filtered", filtered)
 
     @property
     def arm(self) -> Arm:
@@ -130,8 +167,9 @@ class SmoothedTrajectory:
 
     @property
     def duration(self) -> float:
-        """``k D + T`` [s]: the plan's duration run ``k`` times slower, plus the window."""
-        return float(self.slowdown * self.base.duration + self.window)
+        """``k D + T`` [s]: the plan's duration run ``k`` times slower, plus the window
+        (and the cascade's)."""
+        return float(self.slowdown * self.base.duration + self.window + sum(self.cascade))
 
     def _law(self, t: np.ndarray) -> tuple[np.ndarray, ...]:
         """The slowed plan's ``S = integral s``, ``s``, ``s_dot``, ``s_ddot`` at ``t``."""
@@ -139,7 +177,9 @@ class SmoothedTrajectory:
         return plan_law(b.grid, b.sd / k, b.sdd / k**2, k * b.times, self._integral, t)
 
     def parameter(self, t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``s~, s~_dot, s~_ddot`` at the times ``t`` (clamped to [0, duration]), shape (m,)."""
+        """``s~, s~_dot, s~_ddot`` at the times ``t`` (clamped to [0, duration]), shape (m,):
+        the averaged time law (with ``space='joint'``, where along the path the motion
+        is, the joints' own motion being near, not on, ``p(s~)``)."""
         tt = np.clip(np.asarray(t, dtype=float).reshape(-1), 0.0, self.duration)
         return averaged_law(self._law, tt, self.window)
 
@@ -149,6 +189,8 @@ class SmoothedTrajectory:
         tt = np.clip(np.asarray(t, dtype=float).reshape(-1), 0.0, self.duration)
         if self.window == 0.0:
             raise ModelError("jerk: unbounded without a window (the plan's s_ddot steps)")
+        if self.space != "path":
+            raise ModelError("jerk: of the time law, averaged only with space='path'")
         return (self._law(tt)[3] - self._law(tt - self.window)[3]) / self.window
 
     def evaluate(self, t: Any) -> TrajectoryPoint:
@@ -159,13 +201,46 @@ class SmoothedTrajectory:
             raise ModelError(f"t: expected a scalar or shape (m,), got shape {t_arr.shape}")
         if not np.all(np.isfinite(t_arr)):
             raise ModelError(f"t: must be finite, got {t!r}")
-        s, sd, sdd = self.parameter(t_arr)
-        p = sample_path(self.arm, self.path, s, self.coordinates)
-        qd = p.dq * sd[:, None]
-        qdd = p.dq * sdd[:, None] + p.ddq * (sd**2)[:, None]
+        if self.space == "joint":
+            q, qd, qdd = self._joint_motion(np.clip(t_arr.reshape(-1), 0.0, self.duration))
+        else:
+            s, sd, sdd = self.parameter(t_arr)
+            p = sample_path(self.arm, self.path, s, self.coordinates)
+            q = p.q
+            qd = p.dq * sd[:, None]
+            qdd = p.dq * sdd[:, None] + p.ddq * (sd**2)[:, None]
         if t_arr.ndim == 0:
-            return TrajectoryPoint(p.q[0], qd[0], qdd[0])
-        return TrajectoryPoint(p.q, qd, qdd)
+            return TrajectoryPoint(q[0], qd[0], qdd[0])
+        return TrajectoryPoint(q, qd, qdd)
+
+    def _joint_motion(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The plan's joint motion through the moving averages (:func:`moving_average`)."""
+        assert self._filtered is not None
+        return tuple(np.asarray(a) for a in self._filtered.evaluate(t))  # type: ignore[return-value]
+
+    def path_deviation(self, samples: int = 2001) -> float:
+        """Largest distance [m] of the averaged motion's tool point (at ``samples`` times)
+        from the plan's tool path (a polyline through ``10 samples`` points of it, the
+        nearest point on its segments); 0 for ``space='path'``."""
+        if self.space == "path":
+            return 0.0
+        from scipy.spatial import cKDTree
+
+        from ..kinematics import forward_kinematics
+
+        s = np.linspace(0.0, 1.0, 10 * samples)
+        path_q = sample_path(self.arm, self.path, s, self.coordinates).q
+        ref = forward_kinematics(self.arm, path_q)[:, :3, 3]
+        t = np.linspace(0.0, self.duration, samples)
+        got = forward_kinematics(self.arm, self.evaluate(t).q)[:, :3, 3]
+        i = cKDTree(ref).query(got)[1]
+        best = np.full(got.shape[0], np.inf)
+        for lo in (np.maximum(i - 1, 0), np.minimum(i, ref.shape[0] - 2)):
+            a, b = ref[lo], ref[lo + 1]
+            ab = b - a
+            w = np.clip(np.einsum("ij,ij->i", got - a, ab) / np.einsum("ij,ij->i", ab, ab), 0, 1)
+            best = np.minimum(best, np.linalg.norm(got - a - w[:, None] * ab, axis=1))
+        return float(best.max())
 
     def sample(self, dt: float) -> TrajectorySample:
         """Sample on the grid ``t_k = k dt`` (as :meth:`hsarm_core.Trajectory.sample`)."""
@@ -187,8 +262,13 @@ class SmoothedTrajectory:
         return 0.5 * (lo + hi)
 
     def knot_times(self) -> np.ndarray:
-        """Where ``s~(t)`` or the path changes polynomial piece: the slowed plan's grid
-        times, the same ``T`` later, and the times the path's knots are passed [s]."""
+        """Where the motion changes polynomial piece [s]: for ``space='path'`` the slowed
+        plan's grid times, the same ``T`` later, and the times the path's knots are
+        passed; for ``'joint'`` the breaks of the plan's piecewise polynomial and the
+        same ``T`` later."""
+        if self.space == "joint":
+            assert self._filtered is not None
+            return np.asarray(self._filtered.breaks).copy()
         grid_t = self.slowdown * self.base.times
         t = np.concatenate([grid_t, grid_t + self.window, self._passing(path_knots(self.path))])
         t = np.unique(np.clip(t, 0.0, self.duration))
@@ -202,6 +282,10 @@ class SmoothedTrajectory:
         :meth:`knot_times` a cubic path composed with the cubic ``s~(t)`` is a
         polynomial of degree :data:`SMOOTHED_DEGREE`, interpolated at Chebyshev-Lobatto
         times (exact up to rounding)."""
+        if self.space == "joint":
+            assert self._filtered is not None
+            f = self._filtered
+            return Trajectory(f.breaks, f.coefficients, profile)
         return piecewise_trajectory(
             lambda t: self.evaluate(t).q, self.knot_times(), SMOOTHED_DEGREE, profile
         )
@@ -213,6 +297,56 @@ class SmoothedTrajectory:
         frac = np.arange(CHECK_DENSITY) / CHECK_DENSITY
         inner = (t[:-1, None] + np.diff(t)[:, None] * frac[None, :]).reshape(-1)
         return np.append(inner, t[-1])
+
+
+def moving_average(traj: Trajectory, window: float) -> Trajectory:
+    """``traj`` (a piecewise polynomial, at rest before and after) averaged over the last
+    ``window`` seconds: ``q~(t) = (Q(t) - Q(t - T)) / T`` with ``Q`` its antiderivative.
+
+    Exact (polynomial arithmetic, no sampling): on each piece between the breaks and the
+    same breaks ``T`` later both ``Q(t)`` and ``Q(t - T)`` are single polynomials (of one
+    degree more), re-expanded about the piece's start; before the start ``Q = q_0 t``,
+    after the end ``Q = Q(D) + q_end (t - D)``. The result lasts ``T`` longer.
+    ``window = 0``: ``traj``.
+    """
+    T = check_positive(window, "window", allow_zero=True)
+    if T == 0.0:
+        return traj
+    c = np.asarray(traj.coefficients)  # (K, d + 1, n), ascending powers of t - break
+    b = np.asarray(traj.breaks)
+    K, d1, n = c.shape
+    D = float(b[-1])
+    h = np.diff(b)
+    # Q piece by piece (degree d + 1), each constant the integral up to its start
+    anti = np.zeros((K + 2, d1 + 1, n))
+    anti[1:-1, 1:] = c / np.arange(1, d1 + 1)[None, :, None]
+    ends = np.einsum("kmj,km->kj", anti[1:-1], h[:, None] ** np.arange(d1 + 1)[None, :])
+    anti[1:-1, 0] = np.concatenate([np.zeros((1, n)), np.cumsum(ends, axis=0)[:-1]])
+    anti[0, 1] = traj.q_start  # t < 0: Q = q_0 t (origin 0)
+    anti[-1, 0] = np.sum(ends, axis=0)  # t > D: Q(D) + q_end (t - D) (origin D)
+    anti[-1, 1] = traj.q_end
+    origins = np.concatenate([[0.0], b[:-1], [D]])
+
+    def piece(x: np.ndarray) -> np.ndarray:  # which piece of Q holds the times x
+        return np.where(x < 0.0, 0, np.where(x >= D, K + 1, np.searchsorted(b, x, "right")))
+
+    t = np.unique(np.concatenate([b, b + T]))
+    keep = np.concatenate([[True], np.diff(t) > KNOT_GAP * (D + T)])
+    t = t[keep]
+    t[-1] = D + T
+    a, mid = t[:-1], 0.5 * (t[:-1] + t[1:])
+    powers = np.arange(d1 + 1)
+    binom = np.array([[math.comb(m, k) for m in powers] for k in powers], dtype=float)
+
+    def about(idx: np.ndarray, shift: np.ndarray) -> np.ndarray:
+        # A(u + s) = sum_k u^k sum_{m >= k} A_m C(m, k) s^(m - k), per output piece
+        e = powers[None, :] - powers[:, None]  # m - k
+        S = binom[None] * np.where(e >= 0, shift[:, None, None] ** np.maximum(e, 0), 0.0)
+        return np.einsum("pkm,pmj->pkj", S, anti[idx])
+
+    i1, i0 = piece(mid), piece(mid - T)
+    coef = (about(i1, a - origins[i1]) - about(i0, a - T - origins[i0])) / T
+    return Trajectory(t, coef, traj.profile)
 
 
 def law_integral(grid: np.ndarray, sd: np.ndarray, sdd: np.ndarray, times: np.ndarray) -> np.ndarray:
@@ -271,8 +405,23 @@ def limit_ratios(
     :func:`~hsarm_core.motion.time_optimal` checks its plans."""
     constraints, D = built
     t = traj.check_times() if times is None else times
-    s, sd, sdd = traj.parameter(t)
-    p = sample_path(traj.arm, traj.path, s, traj.coordinates)
+    if traj.space == "joint":
+        # the motion as a path in time: p(t) with s_dot = 1, s_ddot = 0
+        arm = traj.arm
+        q, qd, qdd = traj._joint_motion(t)
+        Pi_T = joint_to_actuator(arm, np.eye(arm.n_joints)) - joint_to_actuator(
+            arm, np.zeros(arm.n_joints)
+        )
+        phid, phidd = qd @ Pi_T, qdd @ Pi_T
+        if traj.coordinates == "joint":
+            own = (q, qd, qdd)
+        else:
+            own = (joint_to_actuator(arm, q), phid, phidd)
+        p = PathSamples(t, *own, q, qd, qdd, phid, phidd)
+        sd, sdd = np.ones(t.size), np.zeros(t.size)
+    else:
+        s, sd, sdd = traj.parameter(t)
+        p = sample_path(traj.arm, traj.path, s, traj.coordinates)
     x = sd**2
     tau = None
     if any(c.needs_torque for c in constraints):
@@ -291,9 +440,11 @@ def smooth_time_law(
     acceleration: Any = None,
     torque: Any = None,
     hardware: Sequence[JointHardware] | None = None,
+    space: str = "path",
+    cascade: Sequence[float] = (),
 ) -> SmoothedTrajectory:
-    """``traj``'s time law averaged over ``window`` seconds, run the least factor slower
-    that keeps every limit (see the module notes).
+    """``traj``'s time law (or joint motion) averaged over ``window`` seconds, run the
+    least factor slower that keeps every limit (see the module notes).
 
     Parameters
     ----------
@@ -305,6 +456,11 @@ def smooth_time_law(
     velocity, acceleration, torque, hardware
         The limits the plan was made under (as :func:`~hsarm_core.motion.time_optimal`);
         the smoothed motion is checked against them.
+    space : {'path', 'joint'}
+        Average the time law (the path kept) or each joint's motion
+        (:class:`SmoothedTrajectory`).
+    cascade : sequence of float [s]
+        Further moving averages of the joint motion (``space='joint'``).
 
     Returns
     -------
@@ -339,9 +495,9 @@ def smooth_time_law(
     )
 
     def at(k: float) -> SmoothedTrajectory:
-        trial = SmoothedTrajectory(traj, window, k)
+        trial = SmoothedTrajectory(traj, window, k, space=space, cascade=tuple(cascade))
         worst = float(np.max(limit_ratios(trial, built)))
-        return SmoothedTrajectory(traj, window, k, worst)
+        return dataclasses.replace(trial, max_ratio=worst)
 
     best = at(1.0)
     if best.max_ratio <= 1.0 + BOUND_TOLERANCE:
@@ -383,8 +539,6 @@ def two_mass_frequencies(link_inertia: Any, hardware: Sequence[JointHardware]) -
 def link_side_inertia(arm: Arm, q: Any) -> np.ndarray:
     """The diagonal of the mass matrix without the rotors at ``q``, actuator coordinates
     [kg m^2], shape (n,): what each drive's output turns with the other joints held."""
-    import dataclasses
-
     from ..dynamics import mass_matrix
 
     bare = arm.replace(
@@ -414,9 +568,28 @@ def drive_mode_frequencies(
     return two_mass_frequencies(link_side_inertia(arm, q), hardware)
 
 
+#: How many of the lowest drive modes ``'drive_mode'`` smoothing of the joint motion puts
+#: a zero on, one moving average each (cascaded; the time law takes one). Two: on the
+#: co-designed five-bar (drive modes 32.5, 35.2, 43.5 Hz on joints 3, 2, 1) one average
+#: at 1/32.5 Hz leaves 8 % of the 35 Hz mode and 21 % of the 43 Hz one, and its drives
+#: rang in closed loop past their repeated peak torque (117/116/187 against
+#: 107/107/178 N m); two, at the two lowest, leave at most 4 % of any mode above and
+#: every drive passed (77/83/150 N m).
+DRIVE_MODE_STAGES = 2
+
+
+def drive_mode_windows(frequencies: Any, stages: int | None = None) -> tuple[float, ...]:
+    """The moving averages that leave the lowest drive modes unexcited: ``1 / f`` of the
+    ``stages`` (default :data:`DRIVE_MODE_STAGES`) lowest finite frequencies, longest
+    first [s] (empty if none is finite)."""
+    f = np.asarray(frequencies, dtype=float)
+    f = np.sort(f[np.isfinite(f) & (f > 0)])
+    k = DRIVE_MODE_STAGES if stages is None else int(stages)
+    return tuple(float(1.0 / x) for x in f[:k])
+
+
 def drive_mode_window(frequencies: Any) -> float:
     """The moving-average window that leaves the lowest drive mode unexcited: ``1 /
     min f`` [s] (0 if no mode is finite)."""
-    f = np.asarray(frequencies, dtype=float)
-    f = f[np.isfinite(f) & (f > 0)]
-    return float(1.0 / f.min()) if f.size else 0.0
+    w = drive_mode_windows(frequencies, 1)
+    return w[0] if w else 0.0
