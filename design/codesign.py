@@ -195,6 +195,9 @@ class CodesignSettings:
         current, the drive's repeated and momentary peak torque scaled by ``1 - h`` in
         the time-optimal program); the checks stay against the full limits. Default 0:
         the plan rides the limits exactly, as the source's time-optimal moves do.
+    speed_headroom : float
+        The same for the speed limits (the motor's maximum speed and the drive's maximum
+        input speed scaled by ``1 - s`` in the plan). Default 0.
     smoothing : 'drive_mode' or float
         The moving-average window each leg's time-optimal time law is filtered over
         before it is run (:mod:`hsarm_core.motion.smoothing`, [biagiotti2012]_): a
@@ -215,6 +218,16 @@ class CodesignSettings:
         mechanism: an option that fails one is out before its bound is computed (named
         ``requirement <check>`` in the selection's reasons). Default False: the cycle
         alone.
+    joint_parts : tuple, optional
+        Per chosen joint (aligned with ``joints``), ``(motors, harmonic_drives,
+        amplifiers)`` that joint may take instead of ``motors``, ``harmonic_drives``,
+        ``amplifiers`` (e.g. the wrist's own small parts); ``None`` or missing: those.
+    min_joint_speed : tuple of float [rad/s], optional
+        Per chosen joint (aligned with ``joints``; 0 or missing: none), the joint speed
+        the co-designed drive train must be able to reach: an option whose lowest speed
+        cap (:func:`speed_caps`) is below it is out of the co-design's selections (not of
+        the sequential sizing or the reference at its ratios), named
+        ``min_joint_speed``.
     """
 
     joints: tuple[int, ...] = (0, 1, 2)
@@ -234,9 +247,12 @@ class CodesignSettings:
     batch: int = 64
     max_evaluations: int = 20000
     torque_headroom: float = 0.0
+    speed_headroom: float = 0.0
     smoothing: str | float = 0.0
     smoothing_space: str = "joint"
     meet_requirement: bool = False
+    joint_parts: tuple[tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]] | None, ...] = ()
+    min_joint_speed: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         if isinstance(self.smoothing, str):
@@ -248,7 +264,13 @@ class CodesignSettings:
             raise ModelError(f"smoothing: expected a window >= 0 s, got {self.smoothing!r}")
         if self.smoothing_space not in SMOOTHING_SPACES:
             choices = ", ".join(repr(x) for x in SMOOTHING_SPACES)
-            raise ModelError(f"smoothing_space: expected one of {choices}, got {self.smoothing_space!r}")
+            raise ModelError(
+                f"smoothing_space: expected one of {choices}, got {self.smoothing_space!r}"
+            )
+        if not 0.0 <= self.speed_headroom < 1.0:
+            raise ModelError(
+                f"speed_headroom: expected a fraction in [0, 1), got {self.speed_headroom!r}"
+            )
         if not 0.0 <= self.torque_headroom < 1.0:
             raise ModelError(
                 f"torque_headroom: expected a fraction in [0, 1), got {self.torque_headroom!r}"
@@ -528,13 +550,22 @@ def _suits(motor: Any, amp: Any) -> bool:
 
 
 def joint_options(
-    catalog: Any, settings: CodesignSettings, ratios: Iterable[float] | None = None
+    catalog: Any,
+    settings: CodesignSettings,
+    ratios: Iterable[float] | None = None,
+    position: int | None = None,
 ) -> list[JointOption]:
-    """Every compatible motor x harmonic drive x amplifier at the allowed ratios."""
+    """Every compatible motor x harmonic drive x amplifier at the allowed ratios (of the
+    chosen joint at ``position`` in ``settings.joints``, if ``settings.joint_parts``
+    names its own parts)."""
     allowed = tuple(float(r) for r in (settings.ratios if ratios is None else ratios))
-    motors = settings.motors or tuple(sorted(catalog.parts["motor"]))
-    drives = settings.harmonic_drives or tuple(sorted(catalog.parts["harmonic_drive"]))
-    amps = settings.amplifiers or tuple(sorted(catalog.parts["amplifier"]))
+    own = None
+    if position is not None and position < len(settings.joint_parts):
+        own = settings.joint_parts[position]
+    motors, drives, amps = own or (settings.motors, settings.harmonic_drives, settings.amplifiers)
+    motors = motors or tuple(sorted(catalog.parts["motor"]))
+    drives = drives or tuple(sorted(catalog.parts["harmonic_drive"]))
+    amps = amps or tuple(sorted(catalog.parts["amplifier"]))
     out = []
     for m in motors:
         mo = catalog.motor(m)
@@ -668,6 +699,14 @@ class CandidateContext:
             moving_mass_kg=float(moving_mass_kg),
         )
 
+    def joint_hardware(self, position: int, option: JointOption) -> tuple[JointHardware, ...]:
+        """The study's hardware with ``option`` on the chosen joint at ``position`` alone
+        (the other chosen joints keep the study's parts): one option's bound and checks."""
+        j = self.settings.joints[position]
+        hw = list(self.base_hardware)
+        hw[j] = self.hardware([option] * len(self.settings.joints))[j]
+        return tuple(hw)
+
     def hardware(
         self, options: Sequence[JointOption], drives: Sequence[HarmonicDrive] | None = None
     ) -> tuple[JointHardware, ...]:
@@ -729,22 +768,29 @@ class _LegTiming:
     labels: tuple[str, ...]
 
 
-def planning_hardware(hw: Sequence[JointHardware], headroom: float) -> tuple[JointHardware, ...]:
+def planning_hardware(
+    hw: Sequence[JointHardware], headroom: float, speed_headroom: float = 0.0
+) -> tuple[JointHardware, ...]:
     """The hardware the cycle is planned with: the peak torque limits scaled by
     ``1 - headroom`` (the motor's peak torque, the amplifier's peak current, hence the
     commandable torque :attr:`~hsarm_core.hardware.JointHardware.motor_torque_limit`, and
-    the drive's repeated and momentary peak torque), the rest as given, so a controller
-    tracking the plan keeps that fraction for its feedback. ``headroom = 0``: ``hw``."""
+    the drive's repeated and momentary peak torque) and the speed limits (the motor's
+    maximum speed, the drive's maximum input speed) by ``1 - speed_headroom``, the rest
+    as given, so a controller tracking the plan keeps those fractions for its feedback.
+    Both 0: ``hw``."""
     hw = tuple(hw)
-    if headroom <= 0.0:
+    if headroom <= 0.0 and speed_headroom <= 0.0:
         return hw
     f = 1.0 - float(headroom)
+    g = 1.0 - float(speed_headroom)
     out = []
     for h in hw:
         out.append(
             dataclasses.replace(
                 h,
-                motor=dataclasses.replace(h.motor, peak_torque=f * h.motor.peak_torque),
+                motor=dataclasses.replace(
+                    h.motor, peak_torque=f * h.motor.peak_torque, max_speed=g * h.motor.max_speed
+                ),
                 amplifier=dataclasses.replace(
                     h.amplifier, peak_current=f * h.amplifier.peak_current
                 ),
@@ -752,6 +798,7 @@ def planning_hardware(hw: Sequence[JointHardware], headroom: float) -> tuple[Joi
                     h.drive,
                     repeated_peak_torque=f * h.drive.repeated_peak_torque,
                     momentary_peak_torque=f * h.drive.momentary_peak_torque,
+                    max_input_speed=g * h.drive.max_input_speed,
                 ),
             )
         )
@@ -786,7 +833,7 @@ def _leg_rows(
     'voltage' (those, for the joints :func:`_voltage_joints` names) or 'all'. Returns
     the Rows and the speed cap. The peak torque limits are the planning ones
     (:func:`planning_hardware` with ``settings.torque_headroom``)."""
-    hw = planning_hardware(hw, ctx.settings.torque_headroom)
+    hw = planning_hardware(hw, ctx.settings.torque_headroom, ctx.settings.speed_headroom)
     D = np.array([h.reflected_inertia for h in hw])
     a, b, c = terms if terms is not None else (leg.a, leg.b, leg.c)
     p = leg.path
@@ -859,7 +906,7 @@ def _fine_ratios(
     fine table, 20 points per segment) of the motor current, gear torque and voltage
     limits (the planning ones, :func:`planning_hardware`), each segment at its own
     constant ``s_ddot``: shape (N, n) each."""
-    hw = planning_hardware(hw, ctx.settings.torque_headroom)
+    hw = planning_hardware(hw, ctx.settings.torque_headroom, ctx.settings.speed_headroom)
     a, b, c, dphi, ddphi = leg.fine
     N = leg.delta.size
     f = np.arange(leg.fine_s.size)
@@ -991,9 +1038,7 @@ def _sample_leg(
     k1 = math.ceil((t0 + times[-1] + window) / dt - 1e-9)
     tt = dt * np.arange(k0, k1) - t0
     integral = law_integral(leg.s, sq, t.u, times)
-    s, sd, u = averaged_law(
-        lambda tq: plan_law(leg.s, sq, t.u, times, integral, tq), tt, window
-    )
+    s, sd, u = averaged_law(lambda tq: plan_law(leg.s, sq, t.u, times, integral, tq), tt, window)
     # linear interpolation of the fine tables
     fs = leg.fine_s
     k = np.clip(np.searchsorted(fs, s, side="right") - 1, 0, fs.size - 2)
@@ -1065,7 +1110,7 @@ def _moving_average(
     ``window`` seconds, at rest (``rest``: the values before and after) outside it:
     ``n_out`` samples from the move's start (the window's share of a sample weighted)."""
     w = window / dt
-    full = int(math.floor(w))
+    full = math.floor(w)
     frac = w - full
     before, after = rest
     pad = np.concatenate(
@@ -1596,8 +1641,7 @@ def _relaxed_bound(
     every combination holding the option. inf (with the reason) if none can hold it.
     Third: an estimate of the joint's sustained period on that timing (for ordering)."""
     j = ctx.settings.joints[j_pos]
-    opts = [option] * len(ctx.settings.joints)
-    hw = ctx.hardware(opts)
+    hw = ctx.joint_hardware(j_pos, option)
     h = hw[j]
     allowed = _allowed_rise(h.motor, ctx.cycle.ambient_c)
     for hold in (ctx.hold_pick, ctx.hold_place):
@@ -1623,6 +1667,34 @@ def _relaxed_bound(
     return T, "", T + dwell
 
 
+def _too_slow_design(ctx: CandidateContext, options: Sequence[JointOption]) -> bool:
+    return any(too_slow(ctx, jp, o) for jp, o in enumerate(options))
+
+
+def speed_caps(h: JointHardware) -> dict[str, float]:
+    """A drive train's joint speed caps [rad/s]: the motor's maximum speed, the drive's
+    maximum input speed, each over the ratio, and the no-load speed at the amplifier's
+    output voltage (back EMF ``motor.voltage(0, w) = V_max``)."""
+    ke = float(h.motor.voltage(0.0, 1.0))
+    return {
+        "motor_max_speed": h.motor.max_speed / h.ratio,
+        "drive_max_input_speed": h.drive.max_input_speed / h.ratio,
+        "back_emf_at_amplifier_voltage": (
+            h.amplifier.max_output_voltage / ke / h.ratio if ke > 0 else math.inf
+        ),
+    }
+
+
+def too_slow(ctx: CandidateContext, position: int, option: JointOption) -> bool:
+    """Whether ``option``'s lowest speed cap on the chosen joint at ``position`` is below
+    ``settings.min_joint_speed`` there."""
+    need = ctx.settings.min_joint_speed
+    if position >= len(need) or not need[position] > 0:
+        return False
+    h = ctx.joint_hardware(position, option)[ctx.settings.joints[position]]
+    return min(speed_caps(h).values()) < need[position] * (1.0 - 1e-12)
+
+
 def requirement_failures(
     ctx: CandidateContext, requirement: Any, items: Sequence[tuple[int, JointOption]]
 ) -> dict[tuple[int, JointOption], tuple[float, str, float]]:
@@ -1635,11 +1707,10 @@ def requirement_failures(
     if not items:
         return {}
     terms = move_terms(ctx.arm, requirement)
-    J = len(ctx.settings.joints)
     out = {}
     for jp, o in items:
         j = ctx.settings.joints[jp]
-        h = ctx.hardware([o] * J)[j]
+        h = ctx.joint_hardware(jp, o)[j]
         failed = [c for c in option_checks(j, h, terms, requirement) if not c["passed"]]
         if failed:
             out[(jp, o)] = (math.inf, f"requirement {failed[0]['name']}", math.inf)
@@ -1693,6 +1764,7 @@ def select_parts(
     keep_ranked: int = 0,
     bound_cache: dict[tuple[int, JointOption], tuple[float, str, float]] | None = None,
     requirement: Any = None,
+    min_speed: bool = False,
 ) -> tuple[DrivetrainDesign, SelectionStats]:
     """The exact discrete choice: the best combination of per-joint options that passes
     every check, by branch-and-bound (module notes).
@@ -1714,6 +1786,8 @@ def select_parts(
         context (filled here).
     requirement : design.sizing.SizingRequirement, optional
         Options failing a check on its moves (:func:`requirement_failures`) are out.
+    min_speed : bool
+        Options below ``settings.min_joint_speed`` (:func:`too_slow`) are out.
 
     Returns
     -------
@@ -1727,7 +1801,12 @@ def select_parts(
         ctx = dataclasses.replace(ctx, settings=st)
     J = len(st.joints)
     per_joint = [
-        list(o) for o in (options if options is not None else [joint_options(ctx.catalog, st)] * J)
+        list(o)
+        for o in (
+            options
+            if options is not None
+            else [joint_options(ctx.catalog, st, None, jp) for jp in range(J)]
+        )
     ]
     counts = tuple(len(o) for o in per_joint)
     n_candidates = int(np.prod(counts)) if counts else 0
@@ -1735,9 +1814,11 @@ def select_parts(
     cache = {} if bound_cache is None else bound_cache
     if requirement is not None:
         cache.update(requirement_failures(ctx, requirement, [t for t in tasks if t not in cache]))
-    todo = [t for t in tasks if t not in cache]
+    # kept out of the shared cache: another selection on the context may not need it
+    slow = {t for t in tasks if min_speed and too_slow(ctx, *t)}
+    todo = [t for t in tasks if t not in cache and t not in slow]
     cache.update(zip(todo, chunked_map(map, _bound_chunk, ctx, todo, st.batch)))
-    results = [cache[t] for t in tasks]
+    results = [(math.inf, "min_joint_speed", math.inf) if t in slow else cache[t] for t in tasks]
     bounds: list[list[tuple[float, float, int, JointOption]]] = []
     reasons: list[dict[str, int]] = []
     estimates: list[dict[int, float]] = [{} for _ in range(J)]
@@ -2306,7 +2387,7 @@ def verify_design(
     try:
         timing = standard_cycle(
             ctx.arm, spec.start, spec.direction,
-            hardware=planning_hardware(hw, ctx.settings.torque_headroom),
+            hardware=planning_hardware(hw, ctx.settings.torque_headroom, ctx.settings.speed_headroom),
             payload_kg=ctx.settings.payload_kg,
             corner_radius=spec.corner_radius, dwell=spec.dwell, n_grid=int(n_grid or ctx.settings.n_grid),
             smoothing=smoothing_windows(ctx, hw), corner_blend=spec.corner_blend,
@@ -2456,14 +2537,7 @@ def _speed_report(
     deg = 180.0 / math.pi
     for j in joints:
         h = hw[j]
-        ke = float(h.motor.voltage(0.0, 1.0))
-        caps = {
-            "motor_max_speed": h.motor.max_speed / h.ratio * deg,
-            "drive_max_input_speed": h.drive.max_input_speed / h.ratio * deg,
-            "back_emf_at_amplifier_voltage": (
-                h.amplifier.max_output_voltage / ke / h.ratio * deg if ke > 0 else math.inf
-            ),
-        }
+        caps = {k: v * deg for k, v in speed_caps(h).items()}
         low = min(caps, key=caps.get)
         out.append(
             {
@@ -2667,20 +2741,21 @@ def codesign(
         )
     needs = requirement if settings.meet_requirement else None
     J = len(settings.joints)
-    seq_opts = joint_options(catalog, settings, settings.sequential_ratios)
+    seq_opts = [joint_options(catalog, settings, settings.sequential_ratios, jp) for jp in range(J)]
     cache: dict[tuple[int, JointOption], tuple[float, str, float]] = {}
+    fast = any(v > 0 for v in settings.min_joint_speed)
     all_grid, all_stats = select_parts(
         ctx_seq, map=map, keep_ranked=max(1, settings.n_outer), bound_cache=cache,
-        requirement=needs,
+        requirement=needs, min_speed=fast,
     )  # fmt: skip
     seq_grid, seq_stats = select_parts(
-        ctx_seq, options=[seq_opts] * J, map=map, bound_cache=cache, requirement=needs
+        ctx_seq, options=seq_opts, map=map, bound_cache=cache, requirement=needs
     )
     stats = [seq_stats, all_stats]
     contenders: list[tuple[float, CandidateContext, tuple[JointOption, ...]]] = []
     if all_grid.passed:
         contenders.append((_objective(settings, all_grid), ctx_seq, all_grid.options))
-    if seq_grid.passed:
+    if seq_grid.passed and not _too_slow_design(ctx_seq, seq_grid.options):
         contenders.append((_objective(settings, seq_grid), ctx_seq, seq_grid.options))
     seen: set[tuple[Any, ...]] = set()
     best_mech: tuple[float, dict[str, float]] | None = None
@@ -2709,19 +2784,21 @@ def codesign(
         abs(best_mech[1][n] - seq_vals[n]) > 1e-9 * max(1, abs(seq_vals[n])) for n in seq_vals
     ):
         ctx_new = _context(problem, arm, best_mech[1], spec, catalog, settings, base_hardware)
-        new_grid, new_stats = select_parts(ctx_new, map=map, requirement=needs)
+        new_grid, new_stats = select_parts(ctx_new, map=map, requirement=needs, min_speed=fast)
         stats.append(new_stats)
         if new_grid.passed:
             contenders.append((_objective(settings, new_grid), ctx_new, new_grid.options))
     sizing = size_parts(
-        ctx_seq.arm, catalog, settings, base_hardware, requirement, options=[seq_opts] * J
+        ctx_seq.arm, catalog, settings, base_hardware, requirement, options=seq_opts
     )
     sequential = verify_design(ctx_seq, sizing.options)
     reference = verify_design(ctx_seq, seq_grid.options)
     ref_key = "parts_for_cycle_at_1_" + "_".join(f"{r:g}" for r in settings.sequential_ratios)
     if contenders:
         contenders.sort(key=lambda c: c[0])
-        verified = [verify_design(c[1], c[2]) for c in contenders[:2]] + [sequential, reference]
+        verified = [verify_design(c[1], c[2]) for c in contenders[:2]] + [
+            d for d in (sequential, reference) if not _too_slow_design(ctx_seq, d.options)
+        ]
         ok = [d for d in verified if d.passed] or verified
         co = min(ok, key=lambda d: (_objective(settings, d), d.sustained_cycle_time_s))
     else:

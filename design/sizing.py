@@ -379,7 +379,9 @@ def size_parts(
         raise ModelError(f"base_hardware: expected {arm.n_joints} JointHardware, got {len(hw)}")
     J = len(settings.joints)
     if options is None:
-        per_joint = [joint_options(catalog, settings, settings.sequential_ratios)] * J
+        per_joint = [
+            joint_options(catalog, settings, settings.sequential_ratios, jp) for jp in range(J)
+        ]
     else:
         per_joint = [list(o) for o in options]
         if len(per_joint) != J:

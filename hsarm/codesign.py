@@ -174,9 +174,12 @@ def resolve_candidates(
             add_problem(loc, message)
 
     ratios = [float(r) for r in cd.ratios]
-    ps, loc = cd.parts, ("codesign", "parts")
     out = []
     for joint in cd.joints:
+        if joint in cd.joint_parts:
+            ps, loc = cd.joint_parts[joint], ("codesign", "joint_parts", joint)
+        else:
+            ps, loc = cd.parts, ("codesign", "parts")
         jc = joint_class(joint)
         motors = _names(catalog, "motor", ps.motors, jc, (*loc, "motors"), once)
         drives = _names(catalog, "harmonic_drive", ps.harmonic_drives, jc, (*loc, "harmonic_drives"), once)  # fmt: skip
@@ -272,12 +275,17 @@ def engine_settings(
 ) -> Any:
     """The engine's ``CodesignSettings`` from the study's section: joints 0-based, the
     candidate parts as the catalogue restriction (``motors``, ``harmonic_drives``,
-    ``amplifiers``: the union over the joints, one set as the section gives it)."""
+    ``amplifiers``: the union over the joints that take ``codesign.parts``, one set as
+    the section gives it) and, for a joint with its own ``codesign.joint_parts``, those
+    (``joint_parts``)."""
     import dataclasses
 
     motion = spec.motion
     assert motion is not None and motion.cycle is not None
     n_grid = cd.n_grid if cd.n_grid is not None else motion.n_grid
+    # the union of the joints that take codesign.parts (a joint with its own
+    # codesign.joint_parts keeps them to itself)
+    shared = [c for c in candidates if c.joint not in cd.joint_parts] or list(candidates)
     kwargs: dict[str, Any] = {
         "joints": tuple(j - 1 for j in cd.joints),
         "ratios": tuple(float(r) for r in cd.ratios),
@@ -285,9 +293,13 @@ def engine_settings(
         "weights": tuple(float(w) for w in cd.weights),
         "payload_kg": cycle_input(spec)["payload_kg"],
         "n_grid": int(n_grid),
-        "motors": _union(c.motors for c in candidates),
-        "harmonic_drives": _union(c.harmonic_drives for c in candidates),
-        "amplifiers": _union(c.amplifiers for c in candidates),
+        "motors": _union(c.motors for c in shared),
+        "harmonic_drives": _union(c.harmonic_drives for c in shared),
+        "amplifiers": _union(c.amplifiers for c in shared),
+        "joint_parts": tuple(
+            (c.motors, c.harmonic_drives, c.amplifiers) if c.joint in cd.joint_parts else None
+            for c in candidates
+        ),
         "ambient_c": motion.cycle.ambient_c,
         "torque_headroom": float(cd.torque_headroom),
         "smoothing": motion.smoothing
@@ -295,6 +307,10 @@ def engine_settings(
         else float(motion.smoothing),
         "smoothing_space": motion.smoothing_space,
         "meet_requirement": bool(cd.meet_requirement),
+        "speed_headroom": float(cd.speed_headroom),
+        "min_joint_speed": tuple(
+            math.radians(float(cd.min_joint_speed_deg_s.get(j, 0.0))) for j in cd.joints
+        ),
     }
     fields = {f.name for f in dataclasses.fields(settings_type)}
     return settings_type(**{k: v for k, v in kwargs.items() if k in fields})
@@ -454,8 +470,10 @@ def cycle_move(
     assert motion is not None and cd is not None
     c = cycle_input(spec)
     plan = (
-        engine_module().planning_hardware(tuple(hardware), float(cd.torque_headroom))
-        if cd.torque_headroom > 0
+        engine_module().planning_hardware(
+            tuple(hardware), float(cd.torque_headroom), float(cd.speed_headroom)
+        )
+        if cd.torque_headroom > 0 or cd.speed_headroom > 0
         else tuple(hardware)
     )
     timing = standard_cycle(
@@ -622,6 +640,11 @@ def codesign_summary(
             "weights": list(cd.weights),
             "ratios": [float(r) for r in cd.ratios],
             "torque_headroom": float(cd.torque_headroom),
+            "speed_headroom": float(cd.speed_headroom),
+            "meet_requirement": bool(cd.meet_requirement),
+            "min_joint_speed_deg_s": {
+                str(j): float(v) for j, v in cd.min_joint_speed_deg_s.items()
+            },
             "method": result.method,
             "n_candidates": int(result.n_candidates),
             "n_evaluated": int(result.n_evaluated),

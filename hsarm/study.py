@@ -622,6 +622,11 @@ class CodesignSpec(_Model):
         default_factory=CandidatePartsSpec,
         description="the candidate parts (catalogue names or filters) of the co-designed joints",
     )
+    joint_parts: dict[Annotated[int, Field(ge=1, le=6)], CandidatePartsSpec] = Field(
+        default_factory=dict,
+        description="per co-designed joint (1-based), its own candidate parts in place of "
+        "`parts` (e.g. the wrist's small motors and drives)",
+    )
     compare: Literal["sequential"] = Field(
         default="sequential",
         description="the baseline: mechanism by the study's objectives, then parts, then the cycle",
@@ -636,6 +641,22 @@ class CodesignSpec(_Model):
         description="the parts chosen for the cycle must also pass every check on the "
         "design requirement's moves, the ones the sequential parts are sized for (the "
         "study's validation moves as given): the co-designed arm is validated on them too",
+    )
+    speed_headroom: float = Field(
+        default=0.0,
+        ge=0.0,
+        lt=1.0,
+        description="fraction of the speed limits (motor maximum speed, drive maximum input "
+        "speed) kept free for the feedback when the cycle is planned, as torque_headroom",
+    )
+    min_joint_speed_deg_s: dict[
+        Annotated[int, Field(ge=1, le=6)], Annotated[float, Field(ge=0)]
+    ] = Field(
+        default_factory=dict,
+        description="per co-designed joint (1-based), the joint speed [deg/s] its drive "
+        "train must be able to reach (the lowest of the motor's and the drive's speed "
+        "over the ratio and the no-load speed at the amplifier's voltage); options below "
+        "it are out of the co-design (not of the sequential sizing)",
     )
     torque_headroom: float = Field(
         default=0.0,
@@ -654,6 +675,12 @@ class CodesignSpec(_Model):
             raise ValueError(f"joints: a joint listed twice in {self.joints}")
         if len(set(self.ratios)) != len(self.ratios):
             raise ValueError(f"ratios: a ratio listed twice in {[f'{r:g}' for r in self.ratios]}")
+        extra = sorted((set(self.joint_parts) | set(self.min_joint_speed_deg_s)) - set(self.joints))
+        if extra:
+            raise ValueError(
+                f"joint_parts, min_joint_speed_deg_s: joint {extra[0]} is not co-designed "
+                f"(codesign.joints: {self.joints})"
+            )
         if self.objective == "weighted" and sum(self.weights) <= 0:
             raise ValueError("weights: the weighted objective needs a positive weight")
         return self

@@ -302,6 +302,48 @@ def codesign_section(doc: Doc, out: OutputFolder) -> None:
         "passes as planned. Left out: a slower motion of only the joint or leg that fails "
         "(the whole cycle is scaled), which would cost less time."
     )
+    motion = s.get("motion") if isinstance(s.get("motion"), Mapping) else {}
+    windows = list(motion.get("smoothing_windows_s") or [])
+    if windows:
+        sec.p(
+            html(
+                "Every design's cycle runs smoothed (motion.smoothing {}, {}): each leg's "
+                "{} passes moving averages as long as the periods of its lowest drive modes "
+                "(the co-designed arm's: {} ms; each design its own), which the motion then "
+                "leaves unexcited; the tool leaves its path by at most {} mm "
+                "(motion.legs[].path_deviation_mm). Without it the time-optimal plan's "
+                "torque steps ring the compliant drives past their peak torque in closed loop.",
+                (motion.get("cycle") or {}).get("smoothing"),
+                (motion.get("cycle") or {}).get("smoothing_space"),
+                "joint motion" if (motion.get("cycle") or {}).get("smoothing_space") == "joint"
+                else "time law",
+                " then ".join(fmt(1e3 * float(w)) for w in windows),
+                fmt(max([float(g.get("path_deviation_mm") or 0.0) for g in motion.get("legs") or []]
+                        or [0.0])),
+            )
+        )  # fmt: skip
+    extras = []
+    if cd.get("meet_requirement"):
+        extras.append(
+            "the co-design's parts also pass the design requirement's moves, the ones the "
+            "sequential parts are sized for (codesign.meet_requirement)"
+        )
+    if cd.get("speed_headroom"):
+        extras.append(
+            f"the plans keep {fmt(100 * float(cd['speed_headroom']))} % of the speed limits "
+            "free for the feedback (codesign.speed_headroom)"
+        )
+    speeds = cd.get("min_joint_speed_deg_s") or {}
+    if any(float(v) > 0 for v in speeds.values()):
+        extras.append(
+            "the co-designed drive trains must reach "
+            + ", ".join(
+                f"{fmt(float(v))} deg/s on joint {j}" for j, v in speeds.items() if float(v) > 0
+            )
+            + " (codesign.min_joint_speed_deg_s)"
+        )
+    if extras:
+        sec.p(html("Also: {}.", "; ".join(extras)))
     headroom = cd.get("torque_headroom")
     if headroom is not None:
         sec.p(

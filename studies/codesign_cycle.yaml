@@ -135,7 +135,12 @@ motion:
   smoothing: drive_mode
 
 codesign:
-  joints: [1, 2, 3]
+  # Joint 6 too: to hold the tool's orientation it counter-rotates with joint 1, so its
+  # drive caps the cycle's speed (its voltage, 'voltage j6', is the active limit where
+  # joint 1 peaks) and its RMS torque sets the sustained dwell (at 1:100 its motor
+  # mostly accelerates its own rotor: 0.21 kg m^2 reflected against 0.001 kg m^2 of tool
+  # and payload). With joints 1-3 alone the co-design gained 0.914 against the sequential.
+  joints: [1, 2, 3, 6]
   ratios: [50, 80, 100, 120, 160]
   objective: sustained_cycle_time
   # The shortlist: 12 options per joint, 1728 part sets, every one evaluated or pruned by
@@ -152,8 +157,26 @@ codesign:
     motors: [beckhoff_am8122_0fh1, beckhoff_am8131_0fh0]
     harmonic_drives: [hd_csg_20_80, hd_csg_20_100, hd_csg_20_120, hd_csg_25_80, hd_csg_25_100, hd_csg_25_120]
     amplifiers: [servo_drive_400v_5a]
+  # Joint 6's own candidates: the study's EC 45 flat (48 V winding) and the catalogue's
+  # 24 V and 36 V windings of the same motor, on the CSG-14 at the ratios it is sold in
+  # here (50, 80, 100), with the study's 48 V controller.
+  joint_parts:
+    6:
+      motors: [maxon_ec_45_flat_70w, maxon_ec_45_flat_70w_24v, maxon_ec_45_flat_70w_36v]
+      harmonic_drives: [hd_csg_14_50, hd_csg_14_80, hd_csg_14_100]
+      amplifiers: [servo_drive_48v_16a]
   compare: sequential
   validate_cycle: true
+  # Not required here: joints 1-3 able to turn 400 deg/s (the commercial small arms' class,
+  # 450/380/520 deg/s LR Mate 200iD, 465/465/525 deg/s GP4), which would read
+  #   min_joint_speed_deg_s: {1: 400, 2: 400, 3: 400}
+  # With it the best design takes 1:80 on joints 1-3 and sustains 0.967 s (gain 0.925):
+  # joint 1 at 1:80 on the catalogue's largest AC servo (AM8131, 1.34 N m continuous) is
+  # thermally limited, and a faster joint 6 then only moves the dwell to joint 1. Without
+  # it joint 1 takes 1:120 and peaks at its drive's input-speed cap, 280 deg/s.
+  # 1 % of the speed limits kept free for the feedback: a plan at the drive's input-speed
+  # cap overshot it by 0.06 % in closed loop (5604 against 5600 rpm).
+  speed_headroom: 0.01
   # The co-designed parts must also pass the source's moves (the design requirement the
   # sequential parts are sized for, checked per joint at each selection's mechanism): the
   # co-designed arm is validated on them as well.

@@ -89,7 +89,8 @@ def test_smoothed_candidate_timing_agrees_with_the_standard_cycle_peer(context):
     assert fast.slowed_cycle_time_s == pytest.approx(peer.slowed_cycle_time_s, rel=0.05)
     # the joint trace averaged: its peak speeds no higher than the plan's
     assert all(
-        f <= p * (1 + 1e-9) for f, p in zip(fast.peak_joint_speed_deg_s, plain.peak_joint_speed_deg_s)
+        f <= p * (1 + 1e-9)
+        for f, p in zip(fast.peak_joint_speed_deg_s, plain.peak_joint_speed_deg_s)
     )
 
 
@@ -211,11 +212,62 @@ def test_the_requirement_filter_equals_brute_force_over_the_passing_options(cont
         (jp, o) for jp, opts in enumerate(per_joint) for o in opts if o not in kept[jp]
     }
     assert all(r.startswith("requirement ") and T == math.inf for T, r, _ in failures.values())
-    best, stats = select_parts(context, options=per_joint, requirement=req)
+    best, _ = select_parts(context, options=per_joint, requirement=req)
     ref = _brute(context, kept, context.settings)
     assert best.passed and ref is not None
     assert best.sustained_cycle_time_s == pytest.approx(ref[0], rel=1e-12)
     assert best.options == ref[1]
+
+
+def test_a_joint_speed_requirement_keeps_only_the_drive_trains_that_reach_it(context, catalog):
+    """``min_joint_speed``: an option whose lowest speed cap (motor speed, drive input
+    speed over the ratio; the back EMF at the amplifier's voltage) is below the joint's
+    requirement is out of the selection, which equals brute force over the rest; joint
+    parts of their own (``joint_parts``) stay on their joint."""
+    from design.codesign import speed_caps, too_slow
+
+    need = np.radians(400.0)
+    st = dataclasses.replace(context.settings, min_joint_speed=(need, 0.0, need))
+    ctx = dataclasses.replace(context, settings=st)
+    per_joint = [
+        [_opt(GOLD, "hd_csg_25_100"), _opt(GOLD, "hd_csg_25_80"), _opt(GOLD, "hd_csg_20_80")],
+        [_opt(GOLD, "hd_csg_25_100"), _opt(GOLD, "hd_csg_20_100")],
+        [_opt(GOLD, "hd_csg_20_100"), _opt(GOLD, "hd_csg_20_80")],
+    ]
+    kept = [[o for o in opts if not too_slow(ctx, jp, o)] for jp, opts in enumerate(per_joint)]
+    for jp, opts in enumerate(kept):
+        for o in opts:
+            cap = min(speed_caps(ctx.joint_hardware(jp, o)[jp]).values())
+            assert cap >= st.min_joint_speed[jp] * (1 - 1e-12)
+    assert [len(k) for k in kept] == [2, 2, 1]  # 1:100 on CSG-25 turns 336 deg/s at most
+    best, _ = select_parts(ctx, options=per_joint, min_speed=True)
+    ref = _brute(ctx, kept, st)
+    assert best.passed and best.options == ref[1]
+    # without the flag the slow options stay (the sequential sizing and the reference)
+    assert select_parts(ctx, options=per_joint)[1].n_candidates == 12
+    # a joint's own parts
+    own = dataclasses.replace(
+        st, motors=(GOLD,), harmonic_drives=("hd_csg_25_100",), amplifiers=(AMP,),
+        joint_parts=(None, None, ((GOLD,), ("hd_csg_14_100",), (AMP,))),
+    )  # fmt: skip
+    assert {o.harmonic_drive for o in joint_options(catalog, own, None, 2)} == {"hd_csg_14_100"}
+    assert {o.harmonic_drive for o in joint_options(catalog, own, None, 0)} == {"hd_csg_25_100"}
+
+
+def test_planning_hardware_keeps_the_speed_headroom_free():
+    from design.codesign import planning_hardware
+    from hsarm.resolve import prepare_study
+
+    hw = prepare_study("studies/thesis.yaml").hardware
+    plan = planning_hardware(hw, 0.1, 0.02)
+    for h, p in zip(hw, plan):
+        assert p.motor.max_speed == pytest.approx(0.98 * h.motor.max_speed)
+        assert p.drive.max_input_speed == pytest.approx(0.98 * h.drive.max_input_speed)
+        assert p.drive.repeated_peak_torque == pytest.approx(0.9 * h.drive.repeated_peak_torque)
+        assert p.motor.continuous_torque == h.motor.continuous_torque
+    assert planning_hardware(hw, 0.0, 0.0) == tuple(hw)
+    with pytest.raises(ModelError, match="speed_headroom"):
+        CodesignSettings(speed_headroom=1.0)
 
 
 def test_no_passing_combination_names_the_binding_check_per_joint(context):

@@ -167,12 +167,18 @@ FULL_PARTS = "  parts: {motors: all, harmonic_drives: all, amplifiers: suited}\n
 def test_the_bundled_study_names_its_shortlist():
     setup = prepare_study(STUDY)
     cd = setup.spec.codesign
-    assert cd is not None and cd.joints == [1, 2, 3] and cd.objective == "sustained_cycle_time"
-    for c in setup.codesign:
+    assert cd is not None and cd.joints == [1, 2, 3, 6] and cd.objective == "sustained_cycle_time"
+    *base, wrist = setup.codesign
+    for c in base:
         assert c.motors == tuple(cd.parts.motors)
         assert c.harmonic_drives == tuple(cd.parts.harmonic_drives)
         assert c.amplifiers == ("servo_drive_400v_5a",)  # the study's own 400 V drive
-    assert sum(c.n_combinations for c in setup.codesign) == 3 * 12
+    # joint 6 its own: three windings of the EC 45 flat on CSG-14 at 50/80/100
+    assert wrist.joint == 6 and wrist.motors == tuple(cd.joint_parts[6].motors)
+    assert {d.rsplit("_", 1)[1] for d in wrist.harmonic_drives} == {"50", "80", "100"}
+    assert wrist.amplifiers == ("servo_drive_48v_16a",)
+    assert [c.n_combinations for c in setup.codesign] == [12, 12, 12, 9]
+    assert setup.spec.motion.smoothing == "drive_mode" and cd.meet_requirement
 
 
 def test_the_full_catalogue_resolves_its_candidates(tmp_path):
@@ -182,13 +188,14 @@ def test_the_full_catalogue_resolves_its_candidates(tmp_path):
     cd = setup.spec.codesign
     assert cd is not None
     catalog = glue.study_catalog(load_catalog(), setup.hardware)  # with the study's parts
-    assert [c.joint for c in setup.codesign] == [1, 2, 3]
+    assert [c.joint for c in setup.codesign] == [1, 2, 3, 6]
     for c in setup.codesign:
-        assert c.joint_class == "base"
-        assert set(c.motors) == set(load_catalog().names("motor", "base"))
+        jc = "wrist" if c.joint == 6 else "base"
+        assert c.joint_class == jc
+        assert set(c.motors) == set(load_catalog().names("motor", jc))
         # 'all' drives of the class, only at the study's ratios
         assert {catalog.harmonic_drive(d).ratio for d in c.harmonic_drives} <= set(cd.ratios)
-        assert set(c.harmonic_drives) <= set(load_catalog().names("harmonic_drive", "base"))
+        assert set(c.harmonic_drives) <= set(load_catalog().names("harmonic_drive", jc))
         for m in c.motors:  # 'suited': each motor with the amplifiers made for its kind
             kind = catalog.motor(m).kind
             assert c.amplifiers_of(m)
@@ -242,6 +249,22 @@ def test_settings_map_the_section_to_the_engines_fields():
             "codesign:\n  parts: {motors: []}\n",
             r"codesign.parts.motors: needs at least one part name",
         ),
+        (
+            "codesign:\n  joints: [2, 3]\n  joint_parts: {6: {motors: all}}\n",
+            r"codesign: joint_parts, min_joint_speed_deg_s: joint 6 is not co-designed",
+        ),
+        (
+            "codesign:\n  joints: [2, 3]\n  min_joint_speed_deg_s: {1: 400}\n",
+            r"joint 1 is not co-designed",
+        ),
+        (
+            "codesign:\n  speed_headroom: 1.5\n",
+            r"codesign.speed_headroom: must be in \[0, 1\), got 1.5",
+        ),
+        (
+            "codesign:\n  min_joint_speed_deg_s: {2: -1}\n",
+            r"codesign.min_joint_speed_deg_s\[2\]: Input should be greater than or equal to 0",
+        ),
     ],
 )
 def test_schema_errors_are_one_line(tmp_path, codesign, message):
@@ -251,6 +274,30 @@ def test_schema_errors_are_one_line(tmp_path, codesign, message):
     lines = info.value.problems
     assert any(re.search(message, line) for line in lines), lines
     assert all(line.startswith(f"{path}:") for line in lines)
+
+
+def test_a_joint_with_its_own_parts_keeps_them_to_itself(tmp_path):
+    """``codesign.joint_parts``: the joint's candidates are its own list, the others'
+    the shared ``parts``; the engine's settings carry them per joint, and the shared
+    restriction is the union of the joints without their own."""
+    text = _small_text(
+        SMALL_CODESIGN.replace(
+            "  validate_cycle: true\n",
+            "  joint_parts:\n    3: {motors: [beckhoff_am8131_0fh0], harmonic_drives: [hd_csg_20_80],"
+            " amplifiers: [beckhoff_elm7231]}\n  min_joint_speed_deg_s: {3: 400}\n"
+            "  validate_cycle: true\n",
+        )
+    )
+    setup = prepare_study(_write(tmp_path, text))
+    two, three = setup.codesign
+    assert two.motors == ("beckhoff_am8122_0fh1", "beckhoff_am8121_xfx0")
+    assert three.motors == ("beckhoff_am8131_0fh0",) and three.harmonic_drives == ("hd_csg_20_80",)
+    real = glue.engine_settings(setup.spec.codesign, setup.spec, [two, three], CodesignSettings)
+    assert real.motors == tuple(sorted(two.motors)) and "beckhoff_am8131_0fh0" not in real.motors
+    assert real.joint_parts == (
+        None, (("beckhoff_am8131_0fh0",), ("hd_csg_20_80",), ("beckhoff_elm7231",))
+    )  # fmt: skip
+    assert real.min_joint_speed == pytest.approx((0.0, np.radians(400.0)))
 
 
 def test_resolution_errors_name_the_part_and_the_line(tmp_path):

@@ -104,12 +104,21 @@ def drive_efficiency(hardware: Sequence[Any], input_speed: Any) -> np.ndarray:
     Returns
     -------
     eta : ndarray, the shape of ``input_speed``
+
+    Notes
+    -----
+    Beyond the drive's maximum input speed, where it may not run (a trace there fails
+    the ``drive_max_input_speed`` check), the efficiency is held at its value at that
+    speed: the other checks of such a trace are still computed, and the catalogue's
+    linear speed correction is not extrapolated out of its range. The time-optimal
+    programs never go there (their speed rows stop below it).
     """
     w = np.asarray(input_speed, dtype=float)
     out = np.empty_like(w)
     for k, h in enumerate(hardware):
         d = h.drive
-        out[..., k] = d.efficiency(w[..., k], d.rated_torque, EFFICIENCY_TEMPERATURE_C)
+        wk = np.minimum(np.abs(w[..., k]), d.max_input_speed)
+        out[..., k] = d.efficiency(wk, d.rated_torque, EFFICIENCY_TEMPERATURE_C)
     return out
 
 

@@ -208,9 +208,7 @@ def path_knots(path: PathFunction) -> np.ndarray:
     return knots[(knots > 0.0) & (knots < 1.0)]
 
 
-def piecewise_trajectory(
-    positions: Any, t: np.ndarray, degree: int, profile: str
-) -> Trajectory:
+def piecewise_trajectory(positions: Any, t: np.ndarray, degree: int, profile: str) -> Trajectory:
     """A :class:`hsarm_core.Trajectory` whose piece between each pair of the times ``t``
     is the polynomial of ``degree`` interpolating ``positions(times)`` (shape (m, n)) at
     ``degree + 1`` Chebyshev-Lobatto times: exact up to rounding for a motion that is

@@ -43,12 +43,12 @@ from typing import Any
 import numpy as np
 
 from ..arm import Arm
+from ..dynamics import joint_to_actuator
 from ..errors import ModelError
 from ..hardware import JointHardware
 from ..trajectory import Trajectory, TrajectoryPoint, TrajectorySample
 from ..validators import check_positive
 from .constraints import State
-from ..dynamics import joint_to_actuator
 from .path import PathFunction, PathSamples, sample_path
 from .result import KNOT_GAP, TimeOptimalTrajectory, path_knots, piecewise_trajectory
 from .time_optimal import BOUND_TOLERANCE, CHECK_DENSITY, _constraints, _link_dynamics
@@ -63,8 +63,8 @@ __all__ = [
     "drive_mode_window",
     "drive_mode_windows",
     "law_integral",
-    "moving_average",
     "link_side_inertia",
+    "moving_average",
     "plan_law",
     "smooth_time_law",
     "two_mass_frequencies",
@@ -349,7 +349,9 @@ def moving_average(traj: Trajectory, window: float) -> Trajectory:
     return Trajectory(t, coef, traj.profile)
 
 
-def law_integral(grid: np.ndarray, sd: np.ndarray, sdd: np.ndarray, times: np.ndarray) -> np.ndarray:
+def law_integral(
+    grid: np.ndarray, sd: np.ndarray, sdd: np.ndarray, times: np.ndarray
+) -> np.ndarray:
     """``S_i = integral_0^{t_i} s dt`` at the grid times of a time law that is quadratic
     on each segment (``s = s_i + sd_i tau + sdd_i tau^2 / 2``), shape (N + 1,)."""
     h = np.diff(times)
@@ -491,7 +493,12 @@ def smooth_time_law(
     """
     window = check_positive(window, "window", allow_zero=True)
     built = _constraints(
-        traj.arm, velocity, acceleration, torque, hardware, traj.coordinates  # type: ignore[arg-type]
+        traj.arm,
+        velocity,
+        acceleration,
+        torque,
+        hardware,
+        traj.coordinates,  # type: ignore[arg-type]
     )
 
     def at(k: float) -> SmoothedTrajectory:
@@ -541,16 +548,12 @@ def link_side_inertia(arm: Arm, q: Any) -> np.ndarray:
     [kg m^2], shape (n,): what each drive's output turns with the other joints held."""
     from ..dynamics import mass_matrix
 
-    bare = arm.replace(
-        joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in arm.joints)
-    )
+    bare = arm.replace(joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in arm.joints))
     P = np.asarray(arm.actuator_matrix, dtype=float)
     return np.diag(P.T @ mass_matrix(bare, np.asarray(q, dtype=float)) @ P).copy()
 
 
-def drive_mode_frequencies(
-    arm: Arm, hardware: Sequence[JointHardware], q: Any
-) -> np.ndarray:
+def drive_mode_frequencies(arm: Arm, hardware: Sequence[JointHardware], q: Any) -> np.ndarray:
     """Each joint's drive mode at ``q`` [Hz] (:func:`two_mass_frequencies` with
     :func:`link_side_inertia`).
 
