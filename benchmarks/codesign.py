@@ -7,7 +7,9 @@
 
 The thesis five-bar at the study's initial (the source's) mechanism, the standard cycle
 [adept-cycle] (25/305/25 mm, 12.5 mm corners, 1 kg), the thesis hardware on joints 4-6,
-joints 1-3 chosen from the bundled catalogue.
+joints 1-3 chosen from the bundled catalogue; each leg's joint motion smoothed over the
+candidate's two lowest drive modes (``--smoothing drive_mode``, the default, as
+``studies/codesign_cycle.yaml`` runs) or the bang-bang plan as it is (``none``).
 
 * **One candidate**: :func:`design.codesign.evaluate_candidate` (grid timing of both
   legs by reachability on the precomputed path and dynamics terms, tightened between the
@@ -84,13 +86,14 @@ PART_SETS = [
 ]
 
 
-def _context() -> CandidateContext:
+def _context(smoothing: str) -> CandidateContext:
     setup = prepare_study(ROOT / "studies" / "thesis.yaml")
     problem = setup.problems["five_bar"]
     params = problem.parameters([v.start for v in problem.variables])
     arm = design_to_arm(setup.base_arm, problem.mechanism, params)
+    settings = CodesignSettings(smoothing=0.0 if smoothing == "none" else smoothing)
     return CandidateContext.build(
-        arm, None, load_catalog(), CodesignSettings(), setup.hardware, parameters=params
+        arm, None, load_catalog(), settings, setup.hardware, parameters=params
     )
 
 
@@ -228,12 +231,20 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=13, help="of the sample of candidates")
     ap.add_argument("--serial", type=int, default=50, help="candidates also run in process")
     ap.add_argument("--rounds", type=int, default=1, help="sweeps per executor (medians)")
+    ap.add_argument(
+        "--smoothing",
+        choices=["drive_mode", "none"],
+        default="drive_mode",
+        help="each leg's joint motion through the moving averages of its two lowest drive "
+        "modes (as studies/codesign_cycle.yaml runs), or the bang-bang plan as it is",
+    )
     args = ap.parse_args()
     if min(args.sweep, args.repeats, args.serial) < 0 or min(args.workers, args.rounds) < 1:
         ap.error("--sweep, --repeats, --serial must be >= 0; --workers, --rounds >= 1")
     if args.chunk is not None and args.chunk < 1:
         ap.error("--chunk must be >= 1")
-    ctx = _context()
+    ctx = _context(args.smoothing)
+    print(f"smoothing: {args.smoothing}")
     if args.repeats > 0:
         one_candidate(ctx, args.repeats)
     if args.sweep > 0:
