@@ -46,7 +46,7 @@ def test_one_joint_bang_bang_averaged_lasts_the_window_longer_with_bounded_jerk(
     1 + T, its acceleration stays within 4 rad/s^2, is continuous, and the jerk is the
     plan's acceleration steps over T (+-4/T at the start and end, -8/T at the switch)."""
     T = 0.05
-    sm = smooth_time_law(one_joint, T, velocity=100.0, acceleration=4.0)
+    sm = smooth_time_law(one_joint, T, velocity=100.0, acceleration=4.0, space="path")
     assert sm.slowdown == 1.0
     assert sm.duration == pytest.approx(1.0 + T, abs=1e-9)
     t = np.linspace(0.0, sm.duration, 4001)
@@ -227,10 +227,10 @@ def test_bad_input_gets_one_line_errors(one_joint, thesis_arm, hardware):
             acceleration=thesis_arm.max_acceleration, smoothing="drive_mode",
         )  # fmt: skip
     with pytest.raises(ModelError, match="unbounded"):
-        SmoothedTrajectory(one_joint, 0.0).jerk(0.1)
+        SmoothedTrajectory(one_joint, 0.0, space="path").jerk(0.1)
     with pytest.raises(ModelError, match="space: expected one of 'path', 'joint'"):
         SmoothedTrajectory(one_joint, 0.01, space="tool")
     with pytest.raises(ModelError, match="space='path'"):
         SmoothedTrajectory(one_joint, 0.01, space="joint").jerk(0.1)
     with pytest.raises(ModelError, match="cascade: further averages need space='joint'"):
-        SmoothedTrajectory(one_joint, 0.01, cascade=(0.01,))
+        SmoothedTrajectory(one_joint, 0.01, space="path", cascade=(0.01,))

@@ -27,7 +27,13 @@ from ..trajectory import Trajectory, TrajectoryPoint, TrajectorySample
 from ..validators import check_positive
 from .path import PathFunction, sample_path
 
-__all__ = ["TRAJECTORY_DEGREE", "TimeOptimalTrajectory", "path_knots", "piecewise_trajectory"]
+__all__ = [
+    "TRAJECTORY_DEGREE",
+    "TimeOptimalTrajectory",
+    "merged_times",
+    "path_knots",
+    "piecewise_trajectory",
+]
 
 #: Degree of the polynomial pieces of :meth:`TimeOptimalTrajectory.to_trajectory`: a
 #: cubic in ``s`` composed with the quadratic ``s(t)``.
@@ -163,12 +169,7 @@ class TimeOptimalTrajectory:
         root = np.sqrt(np.maximum(sd**2 + 2.0 * u * ds, 0.0))
         with np.errstate(divide="ignore", invalid="ignore"):
             tau = np.where(sd + root > 0, 2.0 * ds / (sd + root), 0.0)
-        t = np.concatenate([self.times, self.times[k] + tau])
-        t = np.unique(np.clip(t, 0.0, self.duration))
-        keep = np.concatenate([[True], np.diff(t) > KNOT_GAP * self.duration])
-        t = t[keep]
-        t[-1] = self.duration
-        return t
+        return merged_times(np.concatenate([self.times, self.times[k] + tau]), self.duration)
 
     def to_trajectory(self, profile: str = "time_optimal") -> Trajectory:
         """The same motion as a :class:`hsarm_core.Trajectory` (piecewise polynomial in t).
@@ -199,6 +200,16 @@ class TimeOptimalTrajectory:
         return piecewise_trajectory(
             lambda t: self.evaluate(t).q, self.knot_times(), TRAJECTORY_DEGREE, profile
         )
+
+
+def merged_times(t: np.ndarray, duration: float) -> np.ndarray:
+    """The times ``t`` in [0, duration], sorted, those closer than ``KNOT_GAP x
+    duration`` merged (a piece that short would be ill-conditioned), the last one
+    ``duration``: the breaks of a piecewise-polynomial motion."""
+    t = np.unique(np.clip(t, 0.0, duration))
+    t = t[np.concatenate([[True], np.diff(t) > KNOT_GAP * duration])]
+    t[-1] = duration
+    return t
 
 
 def path_knots(path: PathFunction) -> np.ndarray:

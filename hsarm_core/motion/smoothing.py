@@ -1,23 +1,34 @@
-"""A time-optimal time law made jerk-limited: ``s(t)`` through a moving-average filter.
+"""A time-optimal motion made jerk-limited: through moving-average (FIR) filters.
 
 The time-optimal ``s(t)`` of :func:`~hsarm_core.motion.time_optimal` is bang-bang: its
 ``s_ddot`` jumps between the limits, so the motor torque the plan asks for steps. A
 drive train that is not rigid (the harmonic drive's torsional spring between the rotor
 and the link) answers a torque step by ringing at its natural frequency, and the spring
-torque then overshoots the plan's, by up to the step itself.
+torque then overshoots the plan's, by up to the step itself. The path's own geometry
+steps the joint accelerations too, at speed, where its curvature steps (a corner's arc
+meeting a line).
 
-The remedy here is the FIR time-law filter of Biagiotti & Melchiorri [biagiotti2012]_:
-the time law is averaged over a window ``T``,
+The remedy here is the FIR filter of Biagiotti & Melchiorri [biagiotti2012]_, a moving
+average over a window ``T``:
 
-    s~(t) = (1/T) integral_{t - T}^{t} s(tau) dtau,
+    x~(t) = (1/T) integral_{t - T}^{t} x(tau) dtau,
 
-with ``s = 0`` before the start and ``s = 1`` after the end. Then
+at rest before the start and after the end, of either
 
-* **the path is unchanged**: ``q(t) = p(s~(t))``, the tool keeps to its line; only the
-  timing changes;
-* **one order smoother**: ``s~_dot = (s(t) - s(t - T)) / T``,
-  ``s~_ddot = (s_dot(t) - s_dot(t - T)) / T`` (continuous) and the jerk
-  ``s~''' = (s_ddot(t) - s_ddot(t - T)) / T`` is bounded by ``2 max|s_ddot| / T``;
+* **each joint's motion** ``q(t)`` (``space='joint'``, the default; as a servo drive's
+  position-command filter): every joint acceleration is an average of the plan's over
+  the window, the path's geometric steps included; the tool leaves its path by a
+  little where it turns (:meth:`SmoothedTrajectory.path_deviation`); several windows
+  cascade (``cascade``), each adding its own zero; computed exactly
+  (:func:`moving_average`, polynomial arithmetic); or
+* **the time law** ``s(t)`` (``space='path'``): ``q(t) = p(s~(t))``, the tool keeps to
+  its path and only the timing changes; the geometric steps stay.
+
+Either way
+
+* **one order smoother**: ``x~_dot = (x(t) - x(t - T)) / T``,
+  ``x~_ddot = (x_dot(t) - x_dot(t - T)) / T`` (continuous) and the jerk is bounded by
+  ``2 max|x_ddot| / T``;
 * **the move lasts ``T`` longer**, rest to rest;
 * **the filter's gain** ``|sin(pi f T) / (pi f T)|`` is zero at ``f = 1/T, 2/T, ...``: with
   ``T`` the period of a drive's natural mode, the command holds nothing at that
@@ -50,7 +61,7 @@ from ..trajectory import Trajectory, TrajectoryPoint, TrajectorySample
 from ..validators import check_positive
 from .constraints import State
 from .path import PathFunction, PathSamples, sample_path
-from .result import KNOT_GAP, TimeOptimalTrajectory, path_knots, piecewise_trajectory
+from .result import TimeOptimalTrajectory, merged_times, path_knots, piecewise_trajectory
 from .time_optimal import BOUND_TOLERANCE, CHECK_DENSITY, _constraints, _link_dynamics
 
 __all__ = [
@@ -99,9 +110,10 @@ class SmoothedTrajectory:
     max_ratio : float
         Largest ``|value| / limit`` of the smoothed motion over its check points (NaN if
         it was not checked).
-    space : {'path', 'joint'}
+    space : {'joint', 'path'}
         What is averaged. ``'path'``: the time law ``s(t)``, the motion ``p(s~(t))``
-        on the path (see the module notes). ``'joint'``: each joint's motion ``q(t)``
+        on the path (see the module notes). ``'joint'`` (the default): each joint's
+        motion ``q(t)``
         (as a servo drive's position-command filter does): every joint acceleration is
         then an average of the plan's over the window, including the steps the path's
         own geometry makes at speed (a curvature step where a line meets an arc), which
@@ -117,7 +129,7 @@ class SmoothedTrajectory:
     window: float
     slowdown: float = 1.0
     max_ratio: float = math.nan
-    space: str = "path"
+    space: str = "joint"
     cascade: tuple[float, ...] = ()
     _integral: np.ndarray = field(init=False, repr=False)
     _filtered: Trajectory | None = field(init=False, repr=False)
@@ -271,11 +283,7 @@ class SmoothedTrajectory:
             return np.asarray(self._filtered.breaks).copy()
         grid_t = self.slowdown * self.base.times
         t = np.concatenate([grid_t, grid_t + self.window, self._passing(path_knots(self.path))])
-        t = np.unique(np.clip(t, 0.0, self.duration))
-        keep = np.concatenate([[True], np.diff(t) > KNOT_GAP * self.duration])
-        t = t[keep]
-        t[-1] = self.duration
-        return t
+        return merged_times(t, self.duration)
 
     def to_trajectory(self, profile: str = "time_optimal_smoothed") -> Trajectory:
         """The same motion as a :class:`hsarm_core.Trajectory`: between
@@ -330,10 +338,7 @@ def moving_average(traj: Trajectory, window: float) -> Trajectory:
     def piece(x: np.ndarray) -> np.ndarray:  # which piece of Q holds the times x
         return np.where(x < 0.0, 0, np.where(x >= D, K + 1, np.searchsorted(b, x, "right")))
 
-    t = np.unique(np.concatenate([b, b + T]))
-    keep = np.concatenate([[True], np.diff(t) > KNOT_GAP * (D + T)])
-    t = t[keep]
-    t[-1] = D + T
+    t = merged_times(np.concatenate([b, b + T]), D + T)
     a, mid = t[:-1], 0.5 * (t[:-1] + t[1:])
     powers = np.arange(d1 + 1)
     binom = np.array([[math.comb(m, k) for m in powers] for k in powers], dtype=float)
@@ -442,7 +447,7 @@ def smooth_time_law(
     acceleration: Any = None,
     torque: Any = None,
     hardware: Sequence[JointHardware] | None = None,
-    space: str = "path",
+    space: str = "joint",
     cascade: Sequence[float] = (),
 ) -> SmoothedTrajectory:
     """``traj``'s time law (or joint motion) averaged over ``window`` seconds, run the
@@ -458,8 +463,8 @@ def smooth_time_law(
     velocity, acceleration, torque, hardware
         The limits the plan was made under (as :func:`~hsarm_core.motion.time_optimal`);
         the smoothed motion is checked against them.
-    space : {'path', 'joint'}
-        Average the time law (the path kept) or each joint's motion
+    space : {'joint', 'path'}
+        Average each joint's motion (the default) or the time law (the path kept)
         (:class:`SmoothedTrajectory`).
     cascade : sequence of float [s]
         Further moving averages of the joint motion (``space='joint'``).
