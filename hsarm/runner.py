@@ -607,8 +607,10 @@ def _time_optimal_moves(
     run: _Run, arm: hc.Arm, hardware: tuple[Any, ...], moves: tuple[Any, ...]
 ) -> tuple[Any, ...]:
     """Each move's joint line timed time-optimally on the arm carrying the validation
-    payload, under the hardware's envelope (``validation.timing: time_optimal``)."""
-    from hsarm_core.motion import time_optimal_move
+    payload, under the hardware's envelope (``validation.timing: time_optimal``), then
+    smoothed as ``motion.smoothing`` says (its drive modes at the move's start)."""
+    from hsarm_core.motion import smooth_time_law, time_optimal_move
+    from hsarm_core.motion.smoothing import smoothing_windows
     from hsarm_core.validate import Move
 
     vspec = run.spec.validation
@@ -633,7 +635,25 @@ def _time_optimal_moves(
         note = f"time-optimal on the joint line, {tr.duration:.3f} s (active: {active})"
         if not tr.converged:
             note += f"; limits overstepped by up to {tr.max_ratio - 1:.2%} between grid points"
-        out.append(Move(m.name, tr.to_trajectory(), note))
+        traj = tr.to_trajectory()
+        if motion is not None:
+            space = motion.smoothing_space
+            windows = smoothing_windows(
+                motion.smoothing, carried, hardware, m.trajectory.q_start, space
+            )
+            if windows:
+                sm = smooth_time_law(
+                    tr, windows[0], hardware=hardware, space=space, cascade=windows[1:],
+                    **_joint_limits(run, arm),
+                )  # fmt: skip
+                traj = sm.to_trajectory()
+                note += (
+                    f"; its {'joint motion' if space == 'joint' else 'time law'} averaged over "
+                    f"{' then '.join(f'{1e3 * w:.1f}' for w in windows)} ms "
+                    f"(motion.smoothing), {sm.duration:.3f} s"
+                    + (f", the plan {sm.slowdown:.4g} x slower" if sm.slowdown > 1 else "")
+                )
+        out.append(Move(m.name, traj, note))
     return tuple(out)
 
 

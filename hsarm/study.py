@@ -548,7 +548,8 @@ class MotionSpec(_Model):
         "filtered over before it is run (jerk-limited, the path kept, every limit checked "
         "again and the leg slowed where it must be: hsarm_core.motion.smooth_time_law): "
         "for the cycle timed here, the co-design's engine and verification and its "
-        "validated cycle. 'drive_mode': the period of the lowest drive mode (rotor against "
+        "validated cycle, and the validation moves with validation.timing: time_optimal. "
+        "'drive_mode': the period of the lowest drive mode (rotor against "
         "link through the drive's K1) at the pick point, which the filter then leaves "
         "unexcited (per candidate in the co-design). Default 0: the bang-bang plan as it is",
     )

@@ -365,3 +365,28 @@ def test_a_prepared_cycle_retimes_any_hardware_as_a_fresh_timing(thesis_arm, har
         for k, h in enumerate(heavy)
     )
     assert 0.999 < ratio <= 1 + 1e-6
+
+
+def test_a_smoothed_study_times_and_validates_the_smoothed_motion(tmp_path):
+    """``motion.smoothing``: the cycle's legs and the time-optimal validation moves run
+    through the moving average; each leg lasts its plan (run ``smoothed_slowdown``
+    slower) plus the window, the tool's deviation from its path is reported, and the
+    move validated in closed loop is the smoothed one."""
+    study = _study(
+        tmp_path,
+        "motion:\n  cycle: {kind: standard, start_m: [0.40, -0.1525, -0.10], "
+        "direction: [0, 1, 0], payload_kg: 1.0, dwell_s: 0.0}\n  smoothing: 0.02\n",
+        timing="time_optimal",
+    )
+    s = run_study(study, out_dir=tmp_path / "run", quiet=True, report=False)
+    m = s["motion"]
+    assert m["smoothing_windows_s"] == [0.02] and m["smoothing_window_s"] == 0.02
+    assert m["cycle"]["smoothing"] == 0.02 and m["cycle"]["smoothing_space"] == "joint"
+    for leg in m["legs"]:
+        expected = leg["smoothed_slowdown"] * leg["plan_duration_s"] + 0.02
+        assert leg["duration_s"] == pytest.approx(expected, rel=1e-12)
+        assert 0.0 <= leg["path_deviation_mm"] < 5.0
+        assert leg["smoothed_max_ratio"] <= 1.0 + 1e-6
+    assert m["cycle_time_s"] == pytest.approx(sum(leg["duration_s"] for leg in m["legs"]))
+    (move,) = s["validation"]["per_move"]
+    assert "joint motion averaged over 20.0 ms (motion.smoothing)" in move["description"]

@@ -44,12 +44,7 @@ from ..trajectory import Trajectory
 from ..validators import check_positive, check_shape
 from .moves import IK_SAMPLES, ik_branch
 from .result import TimeOptimalTrajectory
-from .smoothing import (
-    SmoothedTrajectory,
-    drive_mode_frequencies,
-    drive_mode_windows,
-    smooth_time_law,
-)
+from .smoothing import SmoothedTrajectory, smooth_time_law, smoothing_windows
 from .time_optimal import BOUND_TOLERANCE, PreparedPath, _constraints, _prepare, _time
 
 __all__ = [
@@ -742,23 +737,11 @@ class PreparedCycle:
         hardware: Sequence[JointHardware] | None,
         smoothing_space: str = "joint",
     ) -> tuple[float, ...]:
-        """The windows [s] a ``smoothing`` argument names (see :func:`standard_cycle`);
-        empty for none."""
-        if isinstance(smoothing, str):
-            if smoothing != "drive_mode":
-                raise ModelError(
-                    f"smoothing: expected a window in seconds or 'drive_mode', got {smoothing!r}"
-                )
-            if hardware is None:
-                raise ModelError("smoothing: 'drive_mode' needs the hardware (its drives' modes)")
-            return drive_mode_windows(
-                drive_mode_frequencies(self.arm, hardware, self.geometry.q_start),
-                None if smoothing_space == "joint" else 1,
-            )
-        if np.ndim(smoothing) == 0:
-            w = check_positive(smoothing, "smoothing", allow_zero=True)
-            return (w,) if w > 0 else ()
-        return tuple(check_positive(float(w), "smoothing") for w in smoothing)
+        """The windows [s] a ``smoothing`` argument names (see :func:`standard_cycle`;
+        'drive_mode' at the pick point), empty for none: :func:`smoothing_windows`."""
+        return smoothing_windows(
+            smoothing, self.arm, hardware, self.geometry.q_start, smoothing_space
+        )
 
 
 def prepare_standard_cycle(

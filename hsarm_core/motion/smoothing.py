@@ -78,6 +78,7 @@ __all__ = [
     "moving_average",
     "plan_law",
     "smooth_time_law",
+    "smoothing_windows",
     "two_mass_frequencies",
 ]
 
@@ -594,6 +595,39 @@ def drive_mode_windows(frequencies: Any, stages: int | None = None) -> tuple[flo
     f = np.sort(f[np.isfinite(f) & (f > 0)])
     k = DRIVE_MODE_STAGES if stages is None else int(stages)
     return tuple(float(1.0 / x) for x in f[:k])
+
+
+def smoothing_windows(
+    smoothing: Any,
+    arm: Arm,
+    hardware: Sequence[JointHardware] | None,
+    q: Any,
+    space: str = "joint",
+) -> tuple[float, ...]:
+    """The moving averages [s] a ``smoothing`` setting names, empty for none: a window
+    (0: none) or a sequence of them; ``'drive_mode'``: :func:`drive_mode_windows` of
+    ``arm``'s drive modes with ``hardware`` at ``q`` (:func:`drive_mode_frequencies`;
+    one window for ``space='path'``).
+
+    Raises
+    ------
+    ModelError
+        Another string, ``'drive_mode'`` without hardware, a negative window.
+    """
+    if isinstance(smoothing, str):
+        if smoothing != "drive_mode":
+            raise ModelError(
+                f"smoothing: expected a window in seconds or 'drive_mode', got {smoothing!r}"
+            )
+        if hardware is None:
+            raise ModelError("smoothing: 'drive_mode' needs the hardware (its drives' modes)")
+        return drive_mode_windows(
+            drive_mode_frequencies(arm, hardware, q), None if space == "joint" else 1
+        )
+    if np.ndim(smoothing) == 0:
+        w = check_positive(smoothing, "smoothing", allow_zero=True)
+        return (w,) if w > 0 else ()
+    return tuple(check_positive(float(w), "smoothing") for w in smoothing)
 
 
 def drive_mode_window(frequencies: Any) -> float:
