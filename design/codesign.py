@@ -199,14 +199,16 @@ class CodesignSettings:
         The same for the speed limits (the motor's maximum speed and the drive's maximum
         input speed scaled by ``1 - s`` in the plan). Default 0.
     smoothing : 'drive_mode' or float
-        The moving-average window each leg's time-optimal time law is filtered over
-        before it is run (:mod:`hsarm_core.motion.smoothing`, [biagiotti2012]_): a
-        number [s], or ``'drive_mode'``, per candidate the period of its lowest drive
-        mode at the pick point (the rotor against the link through the drive's K1,
-        :func:`~hsarm_core.motion.smoothing.two_mass_frequencies`), so the motion's
-        switches leave that mode unexcited. Default 0: the bang-bang plan as it is
-        (which rings a compliant drive train: in closed loop the drive's torque then
-        oversteps the peak the plan keeps).
+        The moving average(s) each leg's time-optimal motion is filtered through before
+        it is run (:mod:`hsarm_core.motion.smoothing`, [biagiotti2012]_): a window [s],
+        or ``'drive_mode'``, per candidate the periods of its lowest drive modes at the
+        pick point (the rotor against the link through the drive's K1,
+        :func:`~hsarm_core.motion.smoothing.two_mass_frequencies`;
+        :data:`~hsarm_core.motion.smoothing.DRIVE_MODE_STAGES` averages of the joint
+        motion, one of the time law), so the motion's switches leave those modes
+        unexcited. Default 0: the bang-bang plan as it is (which rings a compliant drive
+        train: in closed loop the drive's torque then oversteps the peak the plan
+        keeps).
     smoothing_space : {'joint', 'path'}
         What the window averages: each joint's motion (the trace's torques, speeds and
         accelerations averaged over it; :class:`hsarm_core.motion.SmoothedTrajectory`

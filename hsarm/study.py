@@ -549,9 +549,10 @@ class MotionSpec(_Model):
         "again and the leg slowed where it must be: hsarm_core.motion.smooth_time_law): "
         "for the cycle timed here, the co-design's engine and verification and its "
         "validated cycle, and the validation moves with validation.timing: time_optimal. "
-        "'drive_mode': the period of the lowest drive mode (rotor against "
-        "link through the drive's K1) at the pick point, which the filter then leaves "
-        "unexcited (per candidate in the co-design). Default 0: the bang-bang plan as it is",
+        "'drive_mode': the periods of the lowest drive modes (rotor against link through "
+        "the drive's K1) at the pick point, which the averages then leave unexcited: the "
+        "two lowest, cascaded, for the joint motion, the lowest for the time law (per "
+        "candidate in the co-design). Default 0: the bang-bang plan as it is",
     )
     smoothing_space: Literal["joint", "path"] = Field(
         default="joint",

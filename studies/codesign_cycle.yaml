@@ -119,11 +119,13 @@ motion:
   cycle: {kind: standard, start_m: [0.40, -0.1525, -0.10], direction: [0, 1, 0], payload_kg: 1.0, dwell_s: 0.0, corner_radius_mm: 12.5}
   joint_limits: envelope
   n_grid: 100
-  # Each leg's time-optimal motion runs through a moving average as long as the period
-  # of the design's lowest drive mode (rotor against link through the drive's K1, about
-  # 30 Hz here), joint by joint, as a servo drive's position-command filter does: in the
-  # engine, the verification, this section and the validated cycle
-  # (hsarm_core.motion.smooth_time_law [biagiotti2012]). Why: the bang-bang plan steps the
+  # Each leg's time-optimal motion runs through two moving averages as long as the
+  # periods of the design's two lowest drive modes (rotor against link through the
+  # drive's K1, about 30-33 Hz here), joint by joint, as a servo drive's position-command
+  # filter does: in the engine, the verification, this section and the validated cycle
+  # (hsarm_core.motion.smooth_time_law [biagiotti2012]). One average (at the lowest
+  # mode only) left 8-21 % of the next modes, and the drives still rang past their
+  # repeated peak torque in closed loop (117/116/187 against 107/107/178 N m). Why: the bang-bang plan steps the
   # motor torques at every switch, and the path's own geometry steps the joint
   # accelerations where a corner's arc meets a line; the compliant drives rang at both,
   # and in closed loop the co-designed arm's drives reached 164/120/120 N m against their
