@@ -233,3 +233,24 @@ def test_torque_headroom_plans_below_the_peak_limits_and_checks_against_the_full
     assert cur["value"] <= 0.7 * cur["limit"] * (1 + 5e-3)
     with pytest.raises(ModelError, match="torque_headroom"):
         CodesignSettings(torque_headroom=1.0)
+
+
+def test_the_engine_trace_average_matches_the_exact_moving_average():
+    """The engine's moving average of a 1 ms trace (``_moving_average``: a window that is
+    not a whole number of samples, at rest outside the move) against the exact average
+    of the same motion (``hsarm_core.motion.smoothing.moving_average``): to the
+    sampling's first order (a right Riemann sum, ``dt / 2`` times the rate)."""
+    from design.codesign import _moving_average
+    from hsarm_core.motion.smoothing import moving_average
+    from hsarm_core.trajectory import quintic
+
+    q0, q1, T_move, W, dt = np.zeros(2), np.array([1.0, -0.5]), 0.4, 0.0307, 1e-3
+    traj = quintic(q0, q1, T_move)
+    steps = math.ceil(T_move / dt - 1e-9)
+    v = traj.evaluate(dt * np.arange(steps)).qd
+    n_out = math.ceil((T_move + W) / dt - 1e-9)
+    got = _moving_average(v, (np.zeros(2), np.zeros(2)), W, dt, n_out)
+    exact = moving_average(traj, W).evaluate(dt * np.arange(n_out)).qd
+    rate = np.max(np.abs(traj.evaluate(np.linspace(0, T_move, 401)).qdd))
+    assert got.shape == exact.shape
+    assert np.max(np.abs(got - exact)) < 0.6 * dt * rate
