@@ -555,3 +555,6 @@ def test_the_engine_run_reports_its_verdict_honestly(engine_run):
     failed = [c for c in summary["validation"]["checks"] if not c["passed"]]
     assert loop["passed"] == summary["validation"]["passed"] == (not failed)
     assert "codesign_cycle" in [m["name"] for m in summary["validation"]["per_move"]]
+    # the chosen set passes in an independent closed-loop run the checks the engine
+    # claims for it (its cycle smoothed over the drive modes, the study's moves)
+    assert summary["codesign"]["codesign"]["passed"] and loop["passed"], failed
