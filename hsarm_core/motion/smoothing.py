@@ -97,8 +97,8 @@ _KNOT_BISECTIONS = 60
 
 @dataclass(frozen=True, slots=True, eq=False)
 class SmoothedTrajectory:
-    """A time-optimal trajectory run ``slowdown`` times slower, its time law then
-    averaged over ``window`` seconds (see the module notes).
+    """A time-optimal trajectory run ``slowdown`` times slower, then its joint motion
+    (or its time law) averaged over ``window`` seconds (see the module notes).
 
     Attributes
     ----------
@@ -114,8 +114,8 @@ class SmoothedTrajectory:
     space : {'joint', 'path'}
         What is averaged. ``'path'``: the time law ``s(t)``, the motion ``p(s~(t))``
         on the path (see the module notes). ``'joint'`` (the default): each joint's
-        motion ``q(t)``
-        (as a servo drive's position-command filter does): every joint acceleration is
+        motion ``q(t)`` (as a servo drive's position-command filter does): every joint
+        acceleration is
         then an average of the plan's over the window, including the steps the path's
         own geometry makes at speed (a curvature step where a line meets an arc), which
         the time law cannot smooth; the tool leaves the path by a little where it turns
