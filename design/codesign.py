@@ -664,9 +664,7 @@ class CandidateContext:
             arm, spec.start, spec.direction, spec.corner_radius, corner_blend=spec.corner_blend
         )
         carried = arm.with_payload(payload) if payload > 0 else arm
-        bare = carried.replace(
-            joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
-        )
+        bare = carried.without_rotors()
         P = np.asarray(carried.actuator_matrix, dtype=float)
         n_grid = int(settings.n_grid)
         r = np.arange(TRACE_DENSITY) / TRACE_DENSITY
@@ -2334,9 +2332,7 @@ def cycle_time_gradient(
                     if ctx.settings.payload_kg > 0
                     else arm
                 )
-                bare = carried.replace(
-                    joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
-                )
+                bare = carried.without_rotors()
                 terms = [tuple(t @ ctx.P for t in _terms(bare, leg.path)) for leg in ctx.legs]
                 gs.append((rows_g(hw, terms), h))
             (gp, h), (gm, _) = gs

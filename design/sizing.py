@@ -148,13 +148,10 @@ def move_terms(arm: Arm, requirement: SizingRequirement) -> tuple[MoveTerms, ...
     """Each move sampled every ``dt`` over its duration (as the validation's duty cycle
     counts rows), its actuator torques by one batched Newton-Euler call (2.2.2) on the arm
     carrying the payload with the rotor inertias set to zero."""
-    import dataclasses
 
     req = requirement
     carried = arm.with_payload(req.payload_kg) if req.payload_kg > 0 else arm
-    bare = carried.replace(
-        joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in carried.joints)
-    )
+    bare = carried.without_rotors()
     zero = joint_to_actuator(arm, np.zeros(arm.n_joints))
     out = []
     for name, traj in req.moves:

@@ -467,6 +467,15 @@ class Arm:
         """Reflected drive inertia in actuator coordinates: ``diag(N_k**2 J_k)`` [kg m^2]."""
         return np.diag([j.reflected_inertia for j in self.joints])
 
+    def without_rotors(self) -> Arm:
+        """A copy with no reflected drive inertia (every joint's ``rotor_inertia`` 0): the
+        links alone, as the drive's output sees them; ``self`` if it has none."""
+        if not any(j.rotor_inertia for j in self.joints):
+            return self
+        return self.replace(
+            joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in self.joints)
+        )
+
     # -- construction helpers ------------------------------------------------------
     def _build_nodes(self) -> tuple[_Node, ...]:
         n = self.n_joints

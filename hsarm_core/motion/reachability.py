@@ -233,6 +233,18 @@ def _walk(P, Q, kind, x, stop, side):  # pragma: no cover - compiled
 
 
 @njit(cache=True, nogil=True)
+def _cap(lo_x, hi_x, c, r):  # pragma: no cover - compiled
+    """``[lo_x, hi_x]`` with the row ``c x <= r`` added (``hi_x = -inf``: none left)."""
+    if c > 0:
+        hi_x = min(hi_x, r / c)
+    elif c < 0:
+        lo_x = max(lo_x, r / c)
+    elif r < 0:
+        hi_x = -np.inf
+    return lo_x, hi_x
+
+
+@njit(cache=True, nogil=True)
 def _pairs(P, Q, kind, lo_x, hi_x):  # pragma: no cover - compiled
     """The same set by pairwise elimination (each lower line below each upper line),
     for a segment with no finite bound on ``x`` to walk from."""
@@ -243,14 +255,8 @@ def _pairs(P, Q, kind, lo_x, hi_x):  # pragma: no cover - compiled
         for k in range(m):
             if kind[k] != 1:
                 continue
-            d = P[l] - P[k]
-            e = Q[k] - Q[l]
-            if d > 0:
-                hi_x = min(hi_x, e / d)
-            elif d < 0:
-                lo_x = max(lo_x, e / d)
-            elif e < 0:
-                hi_x = -np.inf
+            # lower line l below upper line k: (P_l - P_k) x <= Q_k - Q_l
+            lo_x, hi_x = _cap(lo_x, hi_x, P[l] - P[k], Q[k] - Q[l])
     return lo_x, hi_x
 
 
@@ -278,12 +284,8 @@ def _kernel(alpha, beta, gamma, delta, x_start, x_end, tol):  # pragma: no cover
                 P[i, j] = -b / a
                 Q[i, j] = g / a
                 kind[i, j] = 1 if a > 0 else -1
-            elif b > 0:
-                hi_x = min(hi_x, g / b)
-            elif b < 0:
-                lo_x = max(lo_x, g / b)
-            elif g < 0:
-                hi_x = -np.inf
+            else:  # a row in x alone: b x <= g
+                lo_x, hi_x = _cap(lo_x, hi_x, b, g)
         # x with a nonempty u-interval: every lower line below every upper line
         if np.isfinite(hi_x):
             if hi_x >= lo_x:

@@ -554,7 +554,7 @@ def link_side_inertia(arm: Arm, q: Any) -> np.ndarray:
     [kg m^2], shape (n,): what each drive's output turns with the other joints held."""
     from ..dynamics import mass_matrix
 
-    bare = arm.replace(joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in arm.joints))
+    bare = arm.without_rotors()
     P = np.asarray(arm.actuator_matrix, dtype=float)
     return np.diag(P.T @ mass_matrix(bare, np.asarray(q, dtype=float)) @ P).copy()
 

@@ -8,7 +8,6 @@ as in TOPP-RA [pham2018]_.
 from __future__ import annotations
 
 import collections
-import dataclasses
 import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -520,10 +519,8 @@ def _check_grid(n_grid: Any) -> int:
 
 
 def _without_drives(arm: Arm) -> Arm:
-    """The arm with no reflected drive inertia (the links alone)."""
-    if not np.any(arm.drive_inertia_matrix()):
-        return arm
-    return arm.replace(joints=tuple(dataclasses.replace(j, rotor_inertia=0.0) for j in arm.joints))
+    """The arm with no reflected drive inertia (the links alone): :meth:`Arm.without_rotors`."""
+    return arm.without_rotors()
 
 
 def _drive_terms(D: np.ndarray, p: PathSamples) -> tuple[np.ndarray, np.ndarray]:
